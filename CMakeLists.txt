@@ -29,6 +29,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 find_package(glfw3 REQUIRED)
 find_package(CLI11 REQUIRED)
+# Debian 12's OpenImageIO CMake config names /usr/include/opencv4, which libopenimageio-dev does
+# not install; its pkg-config file is correct.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(tinyobjloader REQUIRED)
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator)
 
 # ---- criminowl::mirror: the header-only C++ mirror on GLM -------------------------------------------
@@ -43,21 +49,13 @@ add_library(criminowl::glsl ALIAS criminowl_glsl)
 target_compile_definitions(criminowl_glsl INTERFACE CRIMINOWL_GLSL_DIR="${PROJECT_SOURCE_DIR}/glsl")
 
 # ---- criminowl_harness: contexts, shader loading, registry, comparison engine ---------------------
-add_library(criminowl_harness STATIC
-  harness/gl_context.cpp
-  harness/gl_context_glfw.cpp
-  harness/shader.cpp
-  harness/registry.cpp
-  harness/codegen.cpp
-  harness/engine.cpp
-  harness/precision.cpp
-  harness/gpu_runner.cpp
-  harness/csv.cpp
-  harness/library_math.cpp
-  harness/library_pattern.cpp
-  harness/library_noise.cpp
-  harness/library_wood.cpp
-)
+# Every harness/*.cpp and cpu_reference/*.cpp except the platform context backends chosen below.
+file(GLOB CRIMINOWL_HARNESS_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/harness/*.cpp ${PROJECT_SOURCE_DIR}/cpu_reference/*.cpp)
+list(REMOVE_ITEM CRIMINOWL_HARNESS_SOURCES
+  ${PROJECT_SOURCE_DIR}/harness/gl_context_egl.cpp
+  ${PROJECT_SOURCE_DIR}/harness/gl_context_headless_glfw.cpp)
+add_library(criminowl_harness STATIC ${CRIMINOWL_HARNESS_SOURCES})
 # EGL surfaceless is the headless backend on Linux; elsewhere a hidden GLFW window is.
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   target_sources(criminowl_harness PRIVATE harness/gl_context_egl.cpp)
@@ -66,18 +64,18 @@ else()
 endif()
 target_include_directories(criminowl_harness PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(criminowl_harness
-  PUBLIC criminowl::mirror criminowl::glsl PkgConfig::EPOXY
-  PRIVATE glfw criminowl_options)
+  PUBLIC criminowl::mirror criminowl::glsl PkgConfig::EPOXY Threads::Threads
+  PRIVATE glfw PkgConfig::OIIO tinyobjloader::tinyobjloader criminowl_options)
 
 # ---- criminowl: the CLI ----------------------------------------------------------------------------
-add_executable(criminowl harness/cli/main.cpp harness/cli/commands.cpp)
-target_link_libraries(criminowl PRIVATE criminowl_harness CLI11::CLI11 criminowl_options)
+file(GLOB CRIMINOWL_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/harness/cli/*.cpp)
+add_executable(criminowl ${CRIMINOWL_CLI_SOURCES})
+target_link_libraries(criminowl PRIVATE criminowl_harness CLI11::CLI11 nlohmann_json::nlohmann_json criminowl_options)
 
 # ---- tests --------------------------------------------------------------------------------------------
 if(CRIMINOWL_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   include(CTest)
-  include(Catch)
   file(GLOB_RECURSE CRIMINOWL_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*_test.cpp)
   add_executable(criminowl_tests tests/main.cpp ${CRIMINOWL_TEST_SOURCES})
   target_include_directories(criminowl_tests PRIVATE ${PROJECT_SOURCE_DIR})
@@ -87,10 +85,25 @@ if(CRIMINOWL_BUILD_TESTS)
     CRIMINOWL_CLI="$<TARGET_FILE:criminowl>"
     CRIMINOWL_GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}")
   add_dependencies(criminowl_tests criminowl)
-  # GPU tests (tag [gpu]) carry the ctest label `gpu`; the rest carry `cpu`. Hidden tests ([.x]) run
-  # only as child processes of the tests that need a fresh process.
-  catch_discover_tests(criminowl_tests TEST_SPEC "[gpu]~[.]" PROPERTIES LABELS gpu)
-  catch_discover_tests(criminowl_tests TEST_SPEC "~[gpu]~[.]" PROPERTIES LABELS cpu)
+  # One ctest per test file (Catch's --filenames-as-tags gives each case the tag [#<file>]): the
+  # binary links OpenImageIO, whose dependencies cost about 0.35 s of start-up per process, so one
+  # process per file instead of one per case saves minutes on two cores. Files with a [gpu] test
+  # carry the label `gpu`, the others `cpu`. Hidden cases ([.x]) run only as child processes of the
+  # tests that need a fresh process.
+  foreach(test_source ${CRIMINOWL_TEST_SOURCES})
+    get_filename_component(test_name ${test_source} NAME_WE)
+    get_filename_component(test_dir ${test_source} DIRECTORY)
+    get_filename_component(test_topic ${test_dir} NAME)
+    file(READ ${test_source} test_text)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${test_source})
+    string(FIND "${test_text}" "[gpu]" test_gpu)
+    set(test_label cpu)
+    if(NOT test_gpu EQUAL -1)
+      set(test_label gpu)
+    endif()
+    add_test(NAME "${test_topic}/${test_name}" COMMAND criminowl_tests --filenames-as-tags "[#${test_name}]~[.]")
+    set_tests_properties("${test_topic}/${test_name}" PROPERTIES LABELS ${test_label})
+  endforeach()
 endif()
 
 # ---- benchmarks -----------------------------------------------------------------------------------

@@ -95,13 +95,20 @@ InputSet make_inputs(const FunctionSpec& spec, const InputOptions& options) {
     finish(SampleKind::Random);
   }
 
-  // A lattice with the same number of steps on each component, corners included.
+  // A lattice with the same number of steps on each component, corners included. With more
+  // components than log2(grid) even two steps each (the corners) outgrow the budget: then `grid`
+  // of the corners, taken with an odd stride through their index (an even one, a power of two
+  // say, would pin the low components to their lower bound), the first corner included.
   if (options.grid > 0) {
     const int steps = std::max(2, int(std::floor(std::pow(double(options.grid), 1.0 / n) + 1e-9)));
-    size_t total = 1;
-    for (int k = 0; k < n; ++k) total *= size_t(steps);
-    for (size_t index = 0; index < total; ++index) {
-      size_t rest = index;
+    double total_d = 1;
+    for (int k = 0; k < n; ++k) total_d *= double(steps);
+    const size_t total = total_d > 1e18 ? size_t(1e18) : size_t(total_d);
+    const bool subset = total > options.grid;
+    const size_t count = subset ? options.grid : total;
+    const size_t stride = subset ? (total / options.grid) | 1 : 1;
+    for (size_t i = 0; i < count; ++i) {
+      size_t rest = (i * stride) % total;
       for (int k = 0; k < n; ++k) {
         const double t = double(rest % size_t(steps)) / double(steps - 1);
         rest /= size_t(steps);

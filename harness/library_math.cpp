@@ -3,6 +3,7 @@
 // side is right), which a per-sample tolerance cannot express; tests/math/wrapperiod_test.cpp
 // checks it with the distance on the circle instead.
 #include "criminowl/math/safelength.hpp"
+#include "criminowl/math/safenormalize.hpp"
 #include "criminowl/math/safesmoothstep.hpp"
 #include "harness/registry.hpp"
 #include "harness/tolerances.hpp"
@@ -28,6 +29,28 @@ void register_math(Registry& registry) {
                    .domain({{-4, 4}, {-4, 4}})
                    .result_range(0, 1.7e18)
                    .tolerance(Tolerance::ulps(tol::kSafeLengthUlp, "dot: 3 roundings, sqrt from inversesqrt: 2.5 ULP")));
+
+  constexpr double kFltMaxD = 3.4028234663852886e38;
+  registry.add(define<glm::vec3(glm::vec3)>("safenormalize", "criminowl/math/safenormalize.glsl", {"v"},
+                                            [](auto v) { return criminowl::safenormalize(v); })
+                   .describe("normalize(v / max |v_i|) for every finite v; vec3(0) without a direction")
+                   .domain({{-4, 4}, {-4, 4}, {-4, 4}})
+                   .extreme("zero", {0, 0, 0})
+                   .extreme("denormal", {1e-40, -1e-40, 1e-40})
+                   .extreme("denormal and smallest denormal", {1e-40, -1e-40, 1e-45})
+                   .extreme("denormal with a zero", {1e-40, 0, -1e-40})
+                   .extreme("squares underflow", {1e-20, 1e-20, -1e-20})
+                   .extreme("tiny", {1e-30, -1e-30, 1e-30})
+                   .extreme("huge and tiny", {1e30, 1e-30, -1e-30})
+                   .extreme("huge", {1e30, -1e30, 1e30})
+                   .extreme("one huge component", {kFltMaxD, 1, 0})
+                   .extreme("FLT_MAX corner", {kFltMaxD, -kFltMaxD, kFltMaxD})
+                   .extreme("+Y pole", {0, 1, 0})
+                   .extreme("-Y pole", {0, -1, 0})
+                   .extreme("cube edge tie", {1, 1, 0.5})
+                   .extreme("cube corner tie", {-1, -1, -1})
+                   .result_range(-1, 1)
+                   .tolerance(Tolerance::ulps(tol::kSafenormalizeUlp, "v / m 5u, normalize 10.5u")));
 }
 
 }  // namespace criminowl::harness

@@ -128,6 +128,8 @@ const Registry& library_registry() {
     register_pattern(r);
     register_noise(r);
     register_wood(r);
+    register_brdf(r);
+    register_ibl(r);
     return r;
   }();
   return registry;

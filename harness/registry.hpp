@@ -151,6 +151,8 @@ void register_math(Registry& registry);
 void register_pattern(Registry& registry);
 void register_noise(Registry& registry);
 void register_wood(Registry& registry);
+void register_brdf(Registry& registry);
+void register_ibl(Registry& registry);
 
 // ---- define<Sig>: the typed front end ------------------------------------------------------------
 

@@ -178,11 +178,21 @@ GLuint compile_shader(GLenum stage, const ShaderSource& source, const std::strin
   return shader;
 }
 
-GLuint link_program(std::initializer_list<GLuint> shaders, const std::string& what) {
+namespace {
+
+// Links `count` shaders (deleting them), naming the transform-feedback varyings first if any.
+GLuint link_shaders(const GLuint* shaders, size_t count, const std::string& what,
+                    const TransformFeedbackVaryings* feedback) {
   const GLuint program = glCreateProgram();
-  for (GLuint s : shaders) glAttachShader(program, s);
+  for (size_t i = 0; i < count; ++i) glAttachShader(program, shaders[i]);
+  if (feedback) {
+    std::vector<const char*> names;
+    for (const std::string& name : feedback->names) names.push_back(name.c_str());
+    glTransformFeedbackVaryings(program, GLsizei(names.size()), names.data(), feedback->buffer_mode);
+  }
   glLinkProgram(program);
-  for (GLuint s : shaders) {
+  for (size_t i = 0; i < count; ++i) {
+    const GLuint s = shaders[i];
     glDetachShader(program, s);
     glDeleteShader(s);
   }
@@ -198,6 +208,17 @@ GLuint link_program(std::initializer_list<GLuint> shaders, const std::string& wh
     throw ShaderError(what + ": program does not link:\n" + log);
   }
   return program;
+}
+
+}  // namespace
+
+GLuint link_program(std::initializer_list<GLuint> shaders, const std::string& what) {
+  return link_shaders(shaders.begin(), shaders.size(), what, nullptr);
+}
+
+GLuint link_program(const std::vector<GLuint>& shaders, const std::string& what,
+                    const TransformFeedbackVaryings& feedback) {
+  return link_shaders(shaders.data(), shaders.size(), what, &feedback);
 }
 
 Program& Program::operator=(Program&& other) noexcept {

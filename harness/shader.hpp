@@ -64,6 +64,17 @@ GLuint compile_shader(GLenum stage, const ShaderSource& source, const std::strin
 // Links the stages into a program (the shaders are deleted); throws ShaderError with the log.
 GLuint link_program(std::initializer_list<GLuint> shaders, const std::string& what);
 
+// The outputs a program captures by transform feedback. They must be named before the program
+// is linked (glTransformFeedbackVaryings, GL 4.5 section 11.1.2.1), hence link_program's overload.
+struct TransformFeedbackVaryings {
+  std::vector<std::string> names;              // in the capture buffer's order
+  GLenum buffer_mode = GL_INTERLEAVED_ATTRIBS;  // or GL_SEPARATE_ATTRIBS
+};
+
+// link_program, with the transform-feedback varyings set before linking.
+GLuint link_program(const std::vector<GLuint>& shaders, const std::string& what,
+                    const TransformFeedbackVaryings& feedback);
+
 // A program object that deletes itself.
 class Program {
  public:

@@ -12,6 +12,11 @@ namespace criminowl::harness::tol {
 constexpr double kSafeSmoothstepAbs = 1.5e-6;
 // dot (3 roundings) then sqrt (inherited from 1/inversesqrt: 2 ULP + 0.5): at most 4 ULP.
 constexpr double kSafeLengthUlp = 4;
+// safenormalize, per component: the division by the largest component 5u, the normalisation 10.5u.
+constexpr double kSafenormalizeUlp = 16;
+// The same bound in absolute terms, for the functions built on safenormalize's unit vectors: 16 ULP
+// of a component of at most 1 is at most 16 * 2^-24 = 9.5e-7.
+constexpr double kSafenormalizeAbs = 1e-6;
 // Two safesmoothstep errors and an exact subtraction.
 constexpr double kSmoothpulseAbs = 3e-6;
 // Wrapped x off by 0.5 ULP of |x| <= 8, ramp slope <= 96 (ramps >= period/16, period >= 0.25),

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "harness/cli/commands.hpp"
+#include "harness/cli/ibl_command.hpp"
 
 namespace cli = criminowl::cli;
 
@@ -69,6 +70,9 @@ int main(int argc, char** argv) {
 
   auto* info = app.add_subcommand("info", "Show the headless GL context and the GLSL directories");
 
+  cli::IblArgs ibl_args;
+  auto* ibl = cli::add_ibl_command(app, ibl_args);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -80,6 +84,7 @@ int main(int argc, char** argv) {
     if (*eval) return eval_args.list ? cli::list_functions(std::cout) : cli::eval(eval_args);
     if (*check) return cli::check(check_args, std::cout);
     if (*info) return cli::info(std::cout);
+    if (*ibl) return cli::ibl(ibl_args, std::cout);
     return report("no command given (see criminowl --help)");
   } catch (const std::bad_alloc&) {
     return report("out of memory (fewer --samples or a smaller input will fit)");

@@ -1,6 +1,7 @@
 // The criminowl CLI, run as a user runs it: the real binary in a fresh directory, its files read back.
 #include <catch2/catch.hpp>
 
+#include "tests/support/cli_support.hpp"
 #include "tests/support/gl_skip.hpp"
 
 #include <stdlib.h>    // mkdtemp (POSIX)
@@ -26,6 +27,7 @@
 #include "harness/registry.hpp"
 
 using namespace criminowl::harness;
+using namespace criminowl::test;
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
@@ -37,51 +39,6 @@ namespace {
 // is then a few ULP of t <= 1 (about 2e-7), times the Hermite slope of at most 1.5, for each of the
 // two smoothsteps: under 1e-6. A wrong column mapping or a mis-rounded input is far above it.
 constexpr double kGpuAgreesWithCpu32 = 1e-6;
-
-// A scratch directory: the CLI runs in work/ (so its messages name "in.csv"), its stdout and
-// stderr are captured beside work/, so that work/ holds exactly the files the CLI made.
-struct Scratch {
-  fs::path root, work;
-  Scratch() {
-    std::string name = (fs::temp_directory_path() / "criminowl-cli-XXXXXX").string();
-    REQUIRE(mkdtemp(name.data()) != nullptr);
-    root = name;
-    work = root / "work";
-    fs::create_directory(work);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(root, ec);
-  }
-  void write(const std::string& file, const std::string& text) const { std::ofstream(work / file) << text; }
-  std::set<std::string> files() const {
-    std::set<std::string> names;
-    for (const auto& entry : fs::directory_iterator(work)) names.insert(entry.path().filename().string());
-    return names;
-  }
-};
-
-std::string contents(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-struct Run {
-  int code = -1;  // -1: killed by a signal (a crash)
-  std::string out, err;
-};
-
-Run run_cli(const Scratch& dir, const std::string& args, const std::string& stdin_file = "/dev/null") {
-  const auto out = dir.root / "stdout.txt", err = dir.root / "stderr.txt";
-  const std::string command = "cd '" + dir.work.string() + "' && '" CRIMINOWL_CLI "' " + args + " <'" +
-                              stdin_file + "' >'" + out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  Run run;
-  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = contents(out);
-  run.err = contents(err);
-  return run;
-}
 
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;

@@ -1,6 +1,8 @@
 // The comparison engine and the registry: inputs, error measures, verdicts, validation.
 #include <catch2/catch.hpp>
 
+#include <set>
+
 #include <cfloat>
 #include <cmath>
 #include <limits>
@@ -65,6 +67,34 @@ TEST_CASE("engine: inputs are seeded, exact floats, inside the domain", "[harnes
   CHECK(extreme == a.extreme_names.size());
   // The generic extreme set on each of 6 components and on all at once, plus the named ones.
   CHECK(extreme == 23 * 7 + spec.input_domain.extremes.size());
+}
+
+TEST_CASE("engine: a grid over many components keeps to its budget and still moves every component", "[harness][engine]") {
+  // 16 components: even the 2^16 corners exceed a 4096 budget.
+  const FunctionSpec spec = define<float(glm::vec4, glm::vec4, glm::vec4, glm::vec4)>(
+                        "sum16", "", {"a", "b", "c", "d"},
+                        [](auto a, auto b, auto c, auto d) { return a.x + b.y + c.z + d.w; })
+                        .domain(std::vector<Range>(16, Range{-1, 2}));
+  InputOptions options;
+  options.random = 0;
+  options.grid = 4096;
+  options.extremes = false;
+  const InputSet set = make_inputs(spec, options);
+  REQUIRE(set.size() == 4096);
+  std::set<std::vector<double>> distinct;
+  for (int k = 0; k < 16; ++k) {
+    size_t lo = 0, hi = 0;
+    for (size_t i = 0; i < set.size(); ++i) {
+      const double v = set.sample(i)[k];
+      REQUIRE((v == -1.0 || v == 2.0));
+      (v == -1.0 ? lo : hi) += 1;
+    }
+    INFO("component " << k);
+    CHECK(lo > 1000);  // an even stride would leave the low components at -1 throughout
+    CHECK(hi > 1000);
+  }
+  for (size_t i = 0; i < set.size(); ++i) distinct.emplace(set.sample(i), set.sample(i) + 16);
+  CHECK(distinct.size() == 4096);
 }
 
 TEST_CASE("engine: compare counts NaN, Inf, out-of-range and over-tolerance results", "[harness][engine]") {

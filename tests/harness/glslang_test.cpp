@@ -3,47 +3,18 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <random>
 
 #include "harness/codegen.hpp"
 #include "harness/registry.hpp"
 #include "harness/shader.hpp"
+#include "tests/support/glslang_support.hpp"
 
 using namespace criminowl::harness;
+using criminowl::test::Validation;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct Validation {
-  int status = -1;
-  std::string log;
-};
-
-// Writes the expanded source to a file with the stage's extension and runs glslangValidator on it.
-Validation validate(const ShaderSource& source, const std::string& stage_extension) {
-  static const fs::path dir = [] {
-    std::random_device rd;
-    fs::path d = fs::temp_directory_path() / ("criminowl_glslang_" + std::to_string(rd()));
-    fs::create_directories(d);
-    return d;
-  }();
-  static int counter = 0;
-  const fs::path file = dir / ("shader" + std::to_string(counter++) + "." + stage_extension);
-  std::ofstream(file) << source.text;
-  const std::string command = std::string(CRIMINOWL_GLSLANG_VALIDATOR) + " " + file.string() + " 2>&1";
-  Validation v;
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  char buffer[512];
-  while (std::fgets(buffer, sizeof buffer, pipe)) v.log += buffer;
-  v.status = pclose(pipe);
-  v.log = source.map_log(v.log);
-  fs::remove(file);
-  return v;
-}
 
 // A library file is not a whole shader: it is validated inside a stub compute shader.
 ShaderSource library_stub(const ShaderLibrary& library, const std::string& include_path) {
@@ -73,7 +44,7 @@ TEST_CASE("glslang: every library .glsl file validates", "[harness][glslang]") {
   REQUIRE(files.size() >= 9);  // math: 4, pattern: 5
   for (const auto& file : files) {
     const std::string include_path = fs::relative(file, root).generic_string();
-    const Validation v = validate(library_stub(library, include_path), "comp");
+    const Validation v = criminowl::test::glslang_validate(library_stub(library, include_path), "comp");
     INFO(include_path << "\n" << v.log);
     CHECK(v.status == 0);
   }
@@ -81,12 +52,12 @@ TEST_CASE("glslang: every library .glsl file validates", "[harness][glslang]") {
 
 TEST_CASE("glslang: every generated wrapper validates (compute 4.50, fragment and vertex 4.10)", "[harness][glslang]") {
   ShaderLibrary library;
-  const Validation vertex = validate(library.expand(fullscreen_vertex_shader(), "<vertex>"), "vert");
+  const Validation vertex = criminowl::test::glslang_validate(library.expand(fullscreen_vertex_shader(), "<vertex>"), "vert");
   INFO(vertex.log);
   CHECK(vertex.status == 0);
   for (const FunctionSpec* spec : library_registry().all()) {
-    const Validation compute = validate(library.expand(compute_wrapper(*spec), spec->name + ".comp"), "comp");
-    const Validation fragment = validate(library.expand(fragment_wrapper(*spec), spec->name + ".frag"), "frag");
+    const Validation compute = criminowl::test::glslang_validate(library.expand(compute_wrapper(*spec), spec->name + ".comp"), "comp");
+    const Validation fragment = criminowl::test::glslang_validate(library.expand(fragment_wrapper(*spec), spec->name + ".frag"), "frag");
     INFO(spec->name << "\n" << compute.log << fragment.log);
     CHECK(compute.status == 0);
     CHECK(fragment.status == 0);
@@ -98,11 +69,11 @@ TEST_CASE("glslang: a broken file fails validation with its own name and line", 
   const ShaderSource broken =
       library.expand("#version 410 core\n#include \"criminowl/math/constants.glsl\"\nout vec4 c;\nvoid main() { c = vec4(kFltMax, undefinedName); }\n",
                      "broken.frag");
-  const Validation v = validate(broken, "frag");
+  const Validation v = criminowl::test::glslang_validate(broken, "frag");
   CHECK(v.status != 0);
   CHECK_THAT(v.log, Catch::Contains("broken.frag:4") && Catch::Contains("undefinedName"));
   // A 4.50-only feature in a 4.10 shader is refused: the gl-frag wrapper's 4.1 claim is checked.
   const ShaderSource ssbo = library.expand(
       "#version 410 core\nlayout(std430, binding = 0) buffer B { uint w[]; };\nout vec4 c;\nvoid main() { c = vec4(w[0]); }\n", "ssbo.frag");
-  CHECK(validate(ssbo, "frag").status != 0);
+  CHECK(criminowl::test::glslang_validate(ssbo, "frag").status != 0);
 }

@@ -1,8 +1,12 @@
 /*
 name: constants
-description: float limits shared by the guards of the library (same values in the C++ mirror).
-use: kFltMax, kFltMin, kPatternMaxCoord
-reference: IEEE 754 binary32; GLSL 4.50 section 4.7.1 (range and precision)
+description: float limits shared by the guards of the library, and pi with the multiples of it
+  that more than one topic uses (same values in the C++ mirror).
+use: kFltMax, kFltMin, kPatternMaxCoord, kPi, kTwoPi, kInvPi
+reference: IEEE 754 binary32; GLSL 4.50 section 4.7.1 (range and precision); pi, 2 pi and 1 / pi
+  are the nearest floats in GLSL (3.14159274 is 0.5 ULP above pi); the double mirror uses their
+  exact values, so cpu64 is the exact formula and the float's rounding is part of every measured
+  error
 tolerance: exact constants
 */
 #ifndef FNC_CONSTANTS
@@ -16,5 +20,9 @@ const float kFltMin = 1.175494351e-38;
 // 2^60: pattern coordinates are clamped to +-2^60 before squaring, so dot(p, p) stays below
 // 2^121 < kFltMax. Beyond about 2^24 pitches float cannot resolve a pattern anyway.
 const float kPatternMaxCoord = 1152921504606846976.0;
+// pi and its multiples, rounded to the nearest float (the BRDF and IBL terms).
+const float kPi = 3.14159265358979323846;
+const float kTwoPi = 6.28318530717958647693;
+const float kInvPi = 0.318309886183790671538;
 
 #endif

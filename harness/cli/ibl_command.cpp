@@ -1,0 +1,182 @@
+// criminowl CLI: `criminowl ibl` (see ibl_command.hpp).
+#include "harness/cli/ibl_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "criminowl/ibl/iblconstants.hpp"
+#include "harness/csv.hpp"
+#include "harness/environment.hpp"
+#include "harness/gl_context.hpp"
+#include "harness/ibl.hpp"
+#include "harness/image_io.hpp"
+#include "harness/shader.hpp"
+
+namespace criminowl::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using harness::CubeImage;
+
+void require(bool ok, const std::string& option, int value, const std::string& expected) {
+  if (!ok) throw std::invalid_argument("ibl " + option + " " + std::to_string(value) + ": expected " + expected);
+}
+
+bool power_of_two(int v) { return v > 0 && (v & (v - 1)) == 0; }
+
+int log2_int(int v) {
+  int l = 0;
+  while ((1 << (l + 1)) <= v) ++l;
+  return l;
+}
+
+// The six faces side by side (GL order), RGB.
+std::vector<float> strip(const CubeImage& cube) {
+  const size_t s = size_t(cube.size);
+  std::vector<float> out(6 * s * s * 3);
+  for (size_t f = 0; f < 6; ++f)
+    for (size_t j = 0; j < s; ++j)
+      for (size_t i = 0; i < s; ++i)
+        for (size_t c = 0; c < 3; ++c) out[(j * 6 * s + f * s + i) * 3 + c] = cube.faces[f][(j * s + i) * 3 + c];
+  return out;
+}
+
+void write_cube(const fs::path& path, const CubeImage& cube) {
+  const std::vector<float> data = strip(cube);
+  harness::write_exr(path.string(), 6 * cube.size, cube.size, 3, data.data());
+}
+
+// SH irradiance against the convolution, relative to max(texel, the convolution's mean).
+struct ShError {
+  double max_relative = 0, mean_relative = 0;
+};
+
+ShError sh_error(const CubeImage& convolution, const CubeImage& sh) {
+  double mean = 0;
+  size_t n = 0;
+  for (const auto& f : convolution.faces)
+    for (float v : f) mean += v, ++n;
+  mean /= double(n);
+  ShError e;
+  for (size_t f = 0; f < 6; ++f)
+    for (size_t t = 0; t < convolution.faces[f].size(); ++t) {
+      const double a = convolution.faces[f][t], b = sh.faces[f][t];
+      const double r = std::abs(a - b) / std::max(std::abs(a), mean);
+      e.max_relative = std::max(e.max_relative, r);
+      e.mean_relative += r / double(n);
+    }
+  return e;
+}
+
+}  // namespace
+
+CLI::App* add_ibl_command(CLI::App& app, IblArgs& args) {
+  auto* cmd =
+      app.add_subcommand("ibl",
+                         "Image-based lighting maps of an environment on the GPU, written as EXR into DIR:\n"
+                         "  environment.exr, irradiance.exr (E/pi, convolution), sh_irradiance.exr (E/pi, SH9),\n"
+                         "  prefiltered_mip<M>.exr (GGX, roughness M/(mips-1)), brdf_lut.exr (R scale, G bias;\n"
+                         "  x NoV, y roughness, from the top), sh9.csv. Cube files are strips of the six faces\n"
+                         "  +X -X +Y -Y +Z -Z (6 size x size), rows from the top along GL's t.");
+  cmd->add_option("--env", args.env, "FILE (EXR, HDR, ...), builtin, or uniform:R,G,B")->required();
+  cmd->add_option("--out", args.out, "output directory DIR (created; written only when all maps are done)")->required();
+  cmd->add_option("--size", args.size, "environment and prefiltered face size, a power of two 4..2048 (default 128)");
+  cmd->add_option("--samples", args.samples, "GGX samples per prefiltered texel, 1..65536 (default 512)");
+  cmd->add_option("--lut-size", args.lut_size, "BRDF LUT size, 1..4096 (default 128)");
+  cmd->add_option("--lut-samples", args.lut_samples,
+                  "GGX samples per LUT texel, 1..65536 (default 32768: a 128 LUT within 2e-3 of the integral down to NoV = 1/256)");
+  cmd->add_option("--mips", args.mips, "prefiltered mips, 1..log2(size)+1 (default min(6, log2(size)+1))");
+  cmd->add_option("--irradiance-size", args.irradiance_size, "irradiance face size, 1..size (default 32)");
+  return cmd;
+}
+
+int ibl(const IblArgs& args, std::ostream& out) {
+  require(power_of_two(args.size) && args.size >= 4 && args.size <= harness::kIblMaxFaceSize, "--size", args.size,
+          "a power of two from 4 to " + std::to_string(harness::kIblMaxFaceSize));
+  require(args.samples >= 1 && args.samples <= criminowl::kIblMaxSamples, "--samples", args.samples,
+          "1.." + std::to_string(criminowl::kIblMaxSamples));
+  require(args.lut_size >= 1 && args.lut_size <= harness::kIblMaxLutSize, "--lut-size", args.lut_size,
+          "1.." + std::to_string(harness::kIblMaxLutSize));
+  require(args.lut_samples >= 1 && args.lut_samples <= criminowl::kIblMaxSamples, "--lut-samples", args.lut_samples,
+          "1.." + std::to_string(criminowl::kIblMaxSamples));
+  const int max_mips = log2_int(args.size) + 1;
+  require(args.mips >= 0 && args.mips <= max_mips, "--mips", args.mips,
+          "1.." + std::to_string(max_mips) + " for --size " + std::to_string(args.size) + " (0: the default)");
+  require(args.irradiance_size >= 1 && args.irradiance_size <= args.size, "--irradiance-size", args.irradiance_size,
+          "1.." + std::to_string(args.size) + " (at most --size)");
+  if (args.out.empty()) throw std::invalid_argument("ibl --out: expected a directory");
+  const fs::path dir = args.out;
+  if (fs::exists(dir) && !fs::is_directory(dir))
+    throw std::invalid_argument("ibl --out " + args.out + ": exists and is not a directory");
+
+  harness::IblParams params;
+  params.face_size = args.size;
+  params.prefilter_mips = args.mips > 0 ? args.mips : std::min(6, max_mips);
+  params.prefilter_samples = args.samples;
+  params.irradiance_size = args.irradiance_size;
+  // The convolution sums the level closest to 32 x 32 (the irradiance is smooth; 6 * 32^2 texels
+  // per output texel).
+  params.irradiance_source_size = std::min(args.size, 32);
+  params.lut_size = args.lut_size;
+  params.lut_samples = args.lut_samples;
+
+  const harness::Environment env = harness::load_environment(args.env);
+  harness::GlContext& ctx = harness::shared_headless_context();
+  const harness::ShaderLibrary library;
+  const harness::IblMaps maps =
+      harness::run_ibl(ctx, library, env.image.width, env.image.height, env.image.texels, params);
+  const ShError sh = sh_error(maps.irradiance, maps.sh_irradiance);
+
+  // Everything is computed: now write.
+  fs::create_directories(dir);
+  write_cube(dir / "environment.exr", maps.environment);
+  write_cube(dir / "irradiance.exr", maps.irradiance);
+  write_cube(dir / "sh_irradiance.exr", maps.sh_irradiance);
+  for (size_t m = 0; m < maps.prefiltered.size(); ++m)
+    write_cube(dir / ("prefiltered_mip" + std::to_string(m) + ".exr"), maps.prefiltered[m]);
+  {
+    std::vector<float> lut(size_t(maps.lut_size) * size_t(maps.lut_size) * 3, 0.0f);
+    for (size_t t = 0; t < size_t(maps.lut_size) * size_t(maps.lut_size); ++t) {
+      lut[t * 3] = maps.lut[t * 2];
+      lut[t * 3 + 1] = maps.lut[t * 2 + 1];
+    }
+    harness::write_exr((dir / "brdf_lut.exr").string(), maps.lut_size, maps.lut_size, 3, lut.data());
+  }
+  {
+    harness::AtomicOutput csv((dir / "sh9.csv").string());
+    csv.stream() << "index,r,g,b\n" << std::setprecision(9);
+    for (size_t i = 0; i < 9; ++i)
+      csv.stream() << i << "," << maps.sh9[i].x << "," << maps.sh9[i].y << "," << maps.sh9[i].z << "\n";
+    csv.commit();
+  }
+
+  const auto& s = env.stats;
+  const double change = s.energy_before != 0 ? 100.0 * (s.energy_after - s.energy_before) / s.energy_before : 0.0;
+  const auto& t = maps.times;
+  out << "environment: " << env.description << "\n"
+      << "sanitised: " << s.changed() << " of " << s.texels << " texels (" << s.negative << " negative, " << s.nan
+      << " NaN, " << s.inf << " Inf)\n"
+      << "energy (mean luminance): " << s.energy_before << " -> " << s.energy_after << " (" << std::showpos << change
+      << std::noshowpos << "%)\n"
+      << "renderer: " << maps.renderer << "\n"
+      << "maps: environment " << params.face_size << ", irradiance " << params.irradiance_size << " (from "
+      << params.irradiance_source_size << "), " << params.prefilter_mips << " prefiltered mips x "
+      << params.prefilter_samples << " samples, LUT " << params.lut_size << " x " << params.lut_samples << " samples\n"
+      << std::fixed << std::setprecision(1) << "time (ms, glFinish-bracketed): upload " << t.upload << ", cube "
+      << t.cube << ", irradiance " << t.irradiance << ", sh9 " << t.sh9 << ", prefilter " << t.prefilter << ", lut "
+      << t.lut << ", read back " << t.readback << ", total " << t.total() << "\n"
+      << std::defaultfloat << std::setprecision(3) << "SH9 irradiance vs convolution: max relative " << sh.max_relative
+      << ", mean relative " << sh.mean_relative << "\n"
+      << "wrote: " << dir.string() << " (" << 5 + maps.prefiltered.size() << " files)\n";
+  return 0;
+}
+
+}  // namespace criminowl::cli
