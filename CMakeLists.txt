@@ -127,3 +127,39 @@ if(CRIMINOWL_BUILD_BENCH)
     set_tests_properties("bench: check-speed --quick runs" PROPERTIES LABELS "gpu;bench")
   endif()
 endif()
+
+# ---- sanitizer job: the OBJ loader and the owl mesh under AddressSanitizer and UBSan --------------
+# One small executable, no GL: tests/mesh/*_test.cpp (the CLI's test apart, it runs the GL-linked
+# binary) with the mesh sources, tinyobjloader's implementation compiled in so that its parser is
+# instrumented too. scripts/test.sh configures build-asan with this option and runs ctest -L asan.
+option(CRIMINOWL_ASAN_TESTS "Build criminowl_asan_tests: the mesh and OBJ tests under ASan and UBSan" OFF)
+if(CRIMINOWL_ASAN_TESTS AND CRIMINOWL_BUILD_TESTS AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  file(GLOB CRIMINOWL_ASAN_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/mesh/*_test.cpp)
+  list(FILTER CRIMINOWL_ASAN_TEST_SOURCES EXCLUDE REGEX "_cli_test\\.cpp$")
+  # GCC 12 warns maybe-uninitialized inside std::function once instrumented: a false positive of
+  # the sanitizer build only (the normal builds keep the warning).
+  set(CRIMINOWL_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  # Catch2's main is not under test: plain -O0 (instrumented at -O1 it alone took four minutes to
+  # compile on the 2-core machine). The test cases are instrumented at -O0 (quick to compile),
+  # the code under test and tinyobjloader at -O1 (the sanitizers' usual level).
+  add_library(criminowl_asan_main OBJECT tests/main.cpp)
+  target_link_libraries(criminowl_asan_main PRIVATE Catch2::Catch2)
+  target_compile_options(criminowl_asan_main PRIVATE -O0)
+  add_library(criminowl_asan_cases OBJECT ${CRIMINOWL_ASAN_TEST_SOURCES})
+  target_include_directories(criminowl_asan_cases PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(criminowl_asan_cases PRIVATE criminowl::mirror Catch2::Catch2 criminowl_options)
+  target_compile_definitions(criminowl_asan_cases PRIVATE CRIMINOWL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(criminowl_asan_cases PRIVATE -O0 ${CRIMINOWL_SANITIZE})
+  add_library(criminowl_asan_tinyobj OBJECT tests/mesh/tinyobjloader_impl.cpp)
+  target_compile_options(criminowl_asan_tinyobj PRIVATE -O1 -w ${CRIMINOWL_SANITIZE})  # not our warnings
+  add_executable(criminowl_asan_tests harness/mesh.cpp harness/obj_io.cpp harness/owl_mesh.cpp harness/csv.cpp
+    $<TARGET_OBJECTS:criminowl_asan_main> $<TARGET_OBJECTS:criminowl_asan_cases> $<TARGET_OBJECTS:criminowl_asan_tinyobj>)
+  target_include_directories(criminowl_asan_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(criminowl_asan_tests PRIVATE criminowl::mirror Catch2::Catch2 Threads::Threads criminowl_options)
+  target_compile_options(criminowl_asan_tests PRIVATE -O1 ${CRIMINOWL_SANITIZE})
+  target_link_options(criminowl_asan_tests PRIVATE -fsanitize=address,undefined)
+  add_test(NAME "asan: mesh and OBJ tests" COMMAND criminowl_asan_tests "[mesh]")
+  set_tests_properties("asan: mesh and OBJ tests" PROPERTIES LABELS asan
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endif()

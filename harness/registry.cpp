@@ -130,6 +130,7 @@ const Registry& library_registry() {
     register_wood(r);
     register_brdf(r);
     register_ibl(r);
+    register_geometry(r);
     return r;
   }();
   return registry;

@@ -153,6 +153,7 @@ void register_noise(Registry& registry);
 void register_wood(Registry& registry);
 void register_brdf(Registry& registry);
 void register_ibl(Registry& registry);
+void register_geometry(Registry& registry);
 
 // ---- define<Sig>: the typed front end ------------------------------------------------------------
 

@@ -15,4 +15,11 @@ if command -v clang++ > /dev/null; then
 fi
 echo "== tests"
 ctest --test-dir build --output-on-failure -j 2
+echo "== sanitizers: the OBJ loader and the owl mesh under AddressSanitizer and UBSan"
+asan_start=$(date +%s)
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCRIMINOWL_WERROR=ON \
+  -DCRIMINOWL_BUILD_BENCH=OFF -DCRIMINOWL_ASAN_TESTS=ON > build-asan.configure.log 2>&1 || { cat build-asan.configure.log; exit 1; }
+cmake --build build-asan -j "$(nproc 2>/dev/null || echo 2)" --target criminowl_asan_tests
+ctest --test-dir build-asan -L asan --output-on-failure
+echo "== sanitizers: $(( $(date +%s) - asan_start )) s"
 echo "== whole suite: $(( $(date +%s) - start )) s"

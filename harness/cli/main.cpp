@@ -13,6 +13,7 @@
 
 #include "harness/cli/commands.hpp"
 #include "harness/cli/ibl_command.hpp"
+#include "harness/cli/mesh_command.hpp"
 
 namespace cli = criminowl::cli;
 
@@ -72,6 +73,8 @@ int main(int argc, char** argv) {
 
   cli::IblArgs ibl_args;
   auto* ibl = cli::add_ibl_command(app, ibl_args);
+  cli::MeshArgs mesh_args;
+  auto* mesh = cli::add_mesh_command(app, mesh_args);
 
   try {
     app.parse(argc, argv);
@@ -85,6 +88,7 @@ int main(int argc, char** argv) {
     if (*check) return cli::check(check_args, std::cout);
     if (*info) return cli::info(std::cout);
     if (*ibl) return cli::ibl(ibl_args, std::cout);
+    if (*mesh) return cli::mesh(mesh_args, std::cout);
     return report("no command given (see criminowl --help)");
   } catch (const std::bad_alloc&) {
     return report("out of memory (fewer --samples or a smaller input will fit)");
