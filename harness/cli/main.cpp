@@ -11,6 +11,7 @@
 #include <iostream>
 #include <string>
 
+#include "harness/cli/bake_command.hpp"
 #include "harness/cli/commands.hpp"
 #include "harness/cli/ibl_command.hpp"
 #include "harness/cli/mesh_command.hpp"
@@ -73,6 +74,8 @@ int main(int argc, char** argv) {
 
   cli::IblArgs ibl_args;
   auto* ibl = cli::add_ibl_command(app, ibl_args);
+  cli::BakeArgs bake_args;
+  auto* bake = cli::add_bake_command(app, bake_args);
   cli::MeshArgs mesh_args;
   auto* mesh = cli::add_mesh_command(app, mesh_args);
 
@@ -89,6 +92,7 @@ int main(int argc, char** argv) {
     if (*info) return cli::info(std::cout);
     if (*ibl) return cli::ibl(ibl_args, std::cout);
     if (*mesh) return cli::mesh(mesh_args, std::cout);
+    if (*bake) return cli::bake(bake_args, std::cout);
     return report("no command given (see criminowl --help)");
   } catch (const std::bad_alloc&) {
     return report("out of memory (fewer --samples or a smaller input will fit)");

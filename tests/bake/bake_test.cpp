@@ -1,0 +1,314 @@
+// The wood bake: the paper's slice-by-slice framebuffer bake against the compute bake, and both
+// against the CPU reference bake texel by texel, in every format, at a small non-cubic resolution
+// (so that an axis mix-up cannot hide).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "cpu_reference/bake.hpp"
+#include "harness/bake.hpp"
+#include "harness/bake_accuracy.hpp"
+#include "harness/gl_context.hpp"
+#include "harness/tolerances_bake.hpp"
+#include "tests/support/gl_skip.hpp"
+
+using namespace criminowl::harness;
+namespace ref = criminowl::cpu_reference;
+
+namespace {
+
+BakeSettings small_settings(BakeFormat format) {
+  BakeSettings s;
+  s.resolution = {20, 14, 9};
+  s.format = format;
+  s.bounds = {glm::vec3(-0.9f, -1.1f, -0.4f), glm::vec3(0.7f, 1.2f, 0.5f)};
+  return s;
+}
+
+struct Diff {
+  double max_albedo = 0, max_height = 0, max_gradient = 0;
+};
+
+}  // namespace
+
+TEST_CASE("bake: bounds enclose the points with the voxel margin", "[bake]") {
+  const std::vector<glm::vec3> points{{-1, 0, 0}, {1, 2, 0.5f}, {0, -1, -0.5f}};
+  const Box box = bake_bounds(points, 32, 2.0f);
+  // 2 voxels of the 32 on each side: the inner 28 voxels span the points' box exactly.
+  const glm::vec3 voxel = box.extent() / 32.0f;
+  CHECK(box.lo.x == Approx(-1 - 2 * voxel.x).epsilon(1e-5));
+  CHECK(box.hi.y == Approx(2 + 2 * voxel.y).epsilon(1e-5));
+  CHECK(box.extent().x == Approx(2.0 * 32 / 28).epsilon(1e-5));
+  CHECK_THROWS_AS(bake_bounds({}, 32), BakeError);
+  CHECK_THROWS_AS(bake_bounds(points, 1), BakeError);
+  // A flat mesh still gets a volume of finite thickness.
+  const Box flat = bake_bounds({{0, 0, 0}, {1, 1, 0}}, 16);
+  CHECK(flat.extent().z > 0);
+}
+
+TEST_CASE("bake: format names and sizes", "[bake]") {
+  CHECK(parse_bake_format("rgba8") == BakeFormat::Rgba8);
+  CHECK(parse_bake_format("rgba16f") == BakeFormat::Rgba16f);
+  CHECK(bytes_per_texel(parse_bake_format("rgba32f")) == 16);
+  CHECK_THROWS_WITH(parse_bake_format("rgb8"), Catch::Matchers::Contains("expected rgba8, rgba16f or rgba32f"));
+}
+
+TEST_CASE("bake: requests beyond the GL limits fail before allocating", "[bake][gpu]") {
+  if (!gl_context_or_skip()) return;
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_size);
+  BakeSettings s = small_settings(BakeFormat::Rgba8);
+  s.resolution = {max_size + 1, 4, 4};
+  CHECK_THROWS_WITH(bake_volume(s, BakeMethod::Compute), Catch::Matchers::Contains("GL_MAX_3D_TEXTURE_SIZE"));
+  s.resolution = {2048, 2048, 2048};  // 64 GiB of RGBA32F in two volumes
+  s.format = BakeFormat::Rgba32f;
+  CHECK_THROWS_WITH(bake_volume(s, BakeMethod::Compute), Catch::Matchers::Contains("MiB"));
+  s.resolution = {8, 8, 8};
+  s.bounds.hi.y = s.bounds.lo.y;
+  CHECK_THROWS_WITH(bake_volume(s, BakeMethod::Slices), Catch::Matchers::Contains("axis 1"));
+}
+
+TEST_CASE("bake: slices and compute agree and both match the CPU reference bake", "[bake][gpu]") {
+  if (!gl_context_or_skip()) return;
+  const BakeSettings base = small_settings(BakeFormat::Rgba32f);
+  const auto cpu = ref::bake_wood(base);
+  const glm::vec3 step = base.bounds.extent() / glm::vec3(base.resolution);
+  const double min_step = std::min({step.x, step.y, step.z});
+
+  for (const auto format : {BakeFormat::Rgba8, BakeFormat::Rgba16f, BakeFormat::Rgba32f}) {
+    INFO("format " << format_name(format));
+    const BakeSettings s = small_settings(format);
+    int progress_calls = 0, last_done = 0;
+    const auto slices = bake_volume(s, BakeMethod::Slices, [&](int done, int total) {
+      ++progress_calls;
+      CHECK(done > last_done);
+      CHECK(total == s.resolution.z);
+      last_done = done;
+    });
+    CHECK(progress_calls == s.resolution.z);
+    CHECK(last_done == s.resolution.z);
+    const auto compute = bake_volume(s, BakeMethod::Compute);
+    CHECK(slices.bytes() == size_t(20 * 14 * 9) * bytes_per_texel(format) * 2);
+
+    const auto a_slices = read_volume(slices, 0), a_compute = read_volume(compute, 0);
+    const auto g_slices = read_volume(slices, 1), g_compute = read_volume(compute, 1);
+    double methods = 0;
+    for (size_t i = 0; i < a_slices.size(); ++i) {
+      methods = std::max({methods, double(std::abs(a_slices[i] - a_compute[i])), double(std::abs(g_slices[i] - g_compute[i]))});
+    }
+    CHECK(methods <= tol::bake_methods_agree(format));
+
+    Diff diff;
+    for (size_t i = 0; i < cpu.albedo_height.size(); ++i) {
+      const glm::dvec4 c = cpu.albedo_height[i];
+      for (int k = 0; k < 3; ++k) diff.max_albedo = std::max(diff.max_albedo, std::abs(double(a_slices[4 * i + size_t(k)]) - c[k]));
+      diff.max_height = std::max(diff.max_height, std::abs(double(a_slices[4 * i + 3]) - c.w));
+      if (format == BakeFormat::Rgba32f) {
+        const glm::dvec4 gpu(g_slices[4 * i], g_slices[4 * i + 1], g_slices[4 * i + 2], g_slices[4 * i + 3]);
+        const glm::dvec3 d = ref::decode_gradient(gpu) - ref::decode_gradient(cpu.gradient[i]);
+        diff.max_gradient = std::max({diff.max_gradient, std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+      }
+    }
+    UNSCOPED_INFO("max |gpu - cpu|: albedo " << diff.max_albedo << ", height " << diff.max_height << ", gradient "
+                                             << diff.max_gradient << "; slices vs compute " << methods);
+    CHECK(diff.max_albedo <= tol::bake_albedo_vs_cpu(format));
+    CHECK(diff.max_height <= tol::bake_height_vs_cpu(format));
+    CHECK(diff.max_gradient <= tol::bake_gradient_vs_cpu(min_step));
+  }
+}
+
+TEST_CASE("bake: the CPU reference is the same with one thread and many", "[bake]") {
+  BakeSettings s = small_settings(BakeFormat::Rgba32f);
+  s.resolution = {6, 5, 7};
+  const auto one = ref::bake_wood(s, 1), many = ref::bake_wood(s, 3);
+  CHECK(one.threads == 1);
+  CHECK(many.threads == 3);
+  CHECK(one.albedo_height == many.albedo_height);
+  CHECK(one.gradient == many.gradient);
+}
+
+namespace {
+
+// A UV sphere of radius r: rows x columns quads, poles closed by fans.
+struct Sphere {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::uvec3> triangles;
+};
+
+Sphere uv_sphere(float r, int rows, int columns) {
+  Sphere s;
+  const float pi = 3.14159265f;
+  for (int i = 0; i <= rows; ++i)
+    for (int j = 0; j < columns; ++j) {
+      const float theta = pi * float(i) / float(rows), phi = 2 * pi * float(j) / float(columns);
+      s.positions.push_back(r * glm::vec3(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)));
+    }
+  const auto at = [&](int i, int j) { return unsigned(i * columns + (j % columns)); };
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < columns; ++j) {
+      s.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      s.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  return s;
+}
+
+// Points on the sphere's triangles (random barycentrics), where the renderer looks the bake up.
+std::vector<glm::vec3> surface_points(const Sphere& s, size_t count) {
+  std::mt19937 random(3);
+  std::uniform_real_distribution<float> u(0, 1);
+  std::vector<glm::vec3> points;
+  for (size_t i = 0; i < count; ++i) {
+    const auto& t = s.triangles[random() % s.triangles.size()];
+    float a = u(random), b = u(random);
+    if (a + b > 1) a = 1 - a, b = 1 - b;
+    points.push_back(s.positions[t.x] + a * (s.positions[t.y] - s.positions[t.x]) + b * (s.positions[t.z] - s.positions[t.x]));
+  }
+  return points;
+}
+
+}  // namespace
+
+TEST_CASE("bake: the brick plan covers every surface point and skips the empty inside", "[bake]") {
+  const auto sphere = uv_sphere(0.8f, 24, 48);
+  BakeSettings s;
+  s.resolution = glm::ivec3(64);
+  s.bounds = bake_bounds(sphere.positions, 64);
+  const auto plan = plan_bricks(s, sphere.positions, sphere.triangles, 0.0f);
+  CHECK(plan.bricks == glm::ivec3(8));
+  CHECK(plan.slots() < plan.total_bricks());
+  CHECK(plan.slot_of({4, 4, 4}) == -1);  // the sphere's centre brick holds no surface
+  const glm::vec3 to_voxels = glm::vec3(s.resolution) / s.bounds.extent();
+  for (const auto& p : surface_points(sphere, 5000)) {
+    const glm::ivec3 b = glm::clamp(glm::ivec3(glm::floor((p - s.bounds.lo) * to_voxels / float(kBakeBrick))), glm::ivec3(0), plan.bricks - 1);
+    REQUIRE(plan.slot_of(b) >= 0);
+  }
+  for (size_t slot = 0; slot < plan.slots(); ++slot) REQUIRE(plan.slot_of(plan.slot_brick[slot]) == int(slot));
+  CHECK(size_t(plan.atlas_slots.x * plan.atlas_slots.y * plan.atlas_slots.z) >= plan.slots());
+  // A radius grows the set, never shrinks it.
+  const auto wider = plan_bricks(s, sphere.positions, sphere.triangles, 0.2f);
+  CHECK(wider.slots() > plan.slots());
+  CHECK_THROWS_AS(plan_bricks(s, sphere.positions, {{0, 1, unsigned(sphere.positions.size())}}, 0.0f), BakeError);
+  // The apron costs (10/8)^3 = 1.95 per brick: on this sphere the sparse layout loses at 64^3
+  // (8^3 bricks, the shell touches most of them), wins from 128^3 on, and more the finer the bake.
+  double last_ratio = 2;
+  for (const int n : {64, 128, 256}) {
+    BakeSettings fine = s;
+    fine.resolution = glm::ivec3(n);
+    fine.bounds = bake_bounds(sphere.positions, n);
+    const double ratio = double(sparse_bytes(fine, plan_bricks(fine, sphere.positions, sphere.triangles, 0.0f))) / double(dense_bytes(fine));
+    UNSCOPED_INFO(n << "^3: sparse / dense memory " << ratio);
+    CHECK(ratio < last_ratio);
+    last_ratio = ratio;
+  }
+  CHECK(last_ratio < 0.35);
+}
+
+TEST_CASE("bake: sparse lookups equal dense lookups on the surface in every format", "[bake][gpu]") {
+  if (!gl_context_or_skip()) return;
+  const auto sphere = uv_sphere(0.8f, 24, 48);
+  const auto points = surface_points(sphere, 4000);
+  for (const auto format : {BakeFormat::Rgba8, BakeFormat::Rgba16f, BakeFormat::Rgba32f}) {
+    INFO("format " << format_name(format));
+    BakeSettings s;
+    s.resolution = glm::ivec3(40);
+    s.format = format;
+    s.bounds = bake_bounds(sphere.positions, 40);
+    const auto plan = plan_bricks(s, sphere.positions, sphere.triangles, 0.0f);
+    const auto dense = bake_volume(s, BakeMethod::Compute);
+    const auto sparse = bake_volume(s, format == BakeFormat::Rgba16f ? BakeMethod::Slices : BakeMethod::Compute, {}, &plan);
+    CHECK(sparse.bytes() == sparse_bytes(s, plan));
+    CHECK(dense.bytes() == dense_bytes(s));
+    for (const int texture : {0, 1}) {
+      const auto a = sample_volume(dense, texture, points), b = sample_volume(sparse, texture, points);
+      // Every surface point found its brick: a missing one would decode as height -1 (texel 0).
+      if (texture == 0)
+        for (const auto& v : b) REQUIRE(v.w > -1.0f);
+      double max_diff = 0;
+      for (size_t i = 0; i < points.size(); ++i)
+        for (int k = 0; k < 4; ++k) max_diff = std::max(max_diff, double(std::abs(a[i][k] - b[i][k])));
+      UNSCOPED_INFO("texture " << texture << ": max |dense - sparse| " << max_diff);
+      // Decoded gradients are magnitudes up to a few hundred: the bound scales with them.
+      double scale = 1;
+      if (texture == 1)
+        for (const auto& v : a) scale = std::max(scale, double(glm::length(glm::vec3(v))));
+      CHECK(max_diff <= tol::bake_sparse_vs_dense(format) * scale);
+    }
+    // Outside every baked brick the sparse lookup returns 0: a missing brick shows.
+    const auto centre = sample_volume(sparse, 0, {glm::vec3(0)});
+    REQUIRE(plan.slot_of(plan.bricks / 2) == -1);
+    CHECK(centre[0] == glm::vec4(0, 0, 0, -1));  // texel 0 decoded: black, height -1
+  }
+}
+
+TEST_CASE("bake: the error against live falls as the resolution rises", "[bake][gpu]") {
+  if (!gl_context_or_skip()) return;
+  const auto sphere = uv_sphere(0.8f, 24, 48);
+  const auto points = surface_points(sphere, 3000);
+  BakeAccuracy coarse, fine;
+  for (const int n : {12, 40}) {
+    BakeSettings s;
+    s.resolution = glm::ivec3(n);
+    s.format = BakeFormat::Rgba32f;
+    s.bounds = bake_bounds(sphere.positions, n);
+    const auto accuracy = measure_bake_accuracy(bake_volume(s, BakeMethod::Compute), points);
+    UNSCOPED_INFO(n << "^3: albedo mean " << accuracy.albedo_mean << " max " << accuracy.albedo_max << ", height mean "
+                    << accuracy.height_mean << ", gradient mean " << accuracy.gradient_mean);
+    CHECK(accuracy.points == points.size());
+    (n == 12 ? coarse : fine) = accuracy;
+  }
+  // Trilinear interpolation's error falls with the voxel size wherever the wood is resolved; the
+  // base and brush layers, most of the albedo's variance, are resolved at 40^3.
+  CHECK(fine.albedo_mean < 0.75 * coarse.albedo_mean);
+  CHECK(fine.height_mean < 0.75 * coarse.height_mean);
+  CHECK(fine.gradient_mean < coarse.gradient_mean);
+  // And the measurement itself can see an error: a bake of other wood is far off.
+  BakeSettings other;
+  other.resolution = glm::ivec3(40);
+  other.bounds = bake_bounds(sphere.positions, 40);
+  other.wood.darkColor = glm::vec4(1, 0, 1, 1);
+  other.wood.lightColor = glm::vec4(0, 1, 0, 1);
+  BakedVolume wrong = bake_volume(other, BakeMethod::Compute);
+  wrong.settings.wood = criminowl::woodDefaults();  // measured against the defaults it was not baked from
+  CHECK(measure_bake_accuracy(wrong, points).albedo_mean > 5 * fine.albedo_mean);
+}
+
+TEST_CASE("bake: every sparse atlas texel is the CPU reference's voxel it holds", "[bake][gpu]") {
+  if (!gl_context_or_skip()) return;
+  const auto sphere = uv_sphere(0.8f, 24, 48);
+  BakeSettings s;
+  s.resolution = glm::ivec3(24);
+  s.format = BakeFormat::Rgba32f;
+  s.bounds = bake_bounds(sphere.positions, 24);
+  const auto plan = plan_bricks(s, sphere.positions, sphere.triangles, 0.0f);
+  const auto cpu = ref::bake_wood(s);
+  for (const auto method : {BakeMethod::Slices, BakeMethod::Compute}) {
+    const auto sparse = bake_volume(s, method, {}, &plan);
+    const auto atlas = read_volume(sparse, 0), gradient = read_volume(sparse, 1);
+    const glm::ivec3 size = sparse.texture_size();
+    double albedo = 0, height = 0, grad = 0;
+    for (size_t slot = 0; slot < plan.slots(); ++slot) {
+      const glm::ivec3 origin = plan.slot_coords(slot) * kBakeSlot;
+      for (int z = 0; z < kBakeSlot; ++z)
+        for (int y = 0; y < kBakeSlot; ++y)
+          for (int x = 0; x < kBakeSlot; ++x) {
+            // The voxel the slot holds there: brick * 8 + local - 1, clamped to the volume.
+            const glm::ivec3 v = glm::clamp(plan.slot_brick[slot] * kBakeBrick + glm::ivec3(x, y, z) - 1, glm::ivec3(0), s.resolution - 1);
+            const glm::ivec3 t = origin + glm::ivec3(x, y, z);
+            const size_t a = ((size_t(t.z) * size_t(size.y) + size_t(t.y)) * size_t(size.x) + size_t(t.x)) * 4;
+            const auto& c = cpu.albedo_height[cpu.index(v.x, v.y, v.z)];
+            for (int k = 0; k < 3; ++k) albedo = std::max(albedo, std::abs(double(atlas[a + size_t(k)]) - c[k]));
+            height = std::max(height, std::abs(double(atlas[a + 3]) - c.w));
+            const glm::dvec4 g(gradient[a], gradient[a + 1], gradient[a + 2], gradient[a + 3]);
+            const glm::dvec3 d = ref::decode_gradient(g) - ref::decode_gradient(cpu.gradient[cpu.index(v.x, v.y, v.z)]);
+            grad = std::max({grad, std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+          }
+    }
+    const glm::vec3 step = s.bounds.extent() / glm::vec3(s.resolution);
+    UNSCOPED_INFO("sparse atlas vs cpu: albedo " << albedo << " height " << height << " gradient " << grad);
+    CHECK(albedo <= tol::bake_albedo_vs_cpu(s.format));
+    CHECK(height <= tol::bake_height_vs_cpu(s.format));
+    CHECK(grad <= tol::bake_gradient_vs_cpu(std::min({step.x, step.y, step.z})));
+  }
+}
