@@ -80,7 +80,24 @@ if(CRIMINOWL_BUILD_TESTS)
   add_executable(criminowl_tests tests/main.cpp ${CRIMINOWL_TEST_SOURCES})
   target_include_directories(criminowl_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(criminowl_tests PRIVATE criminowl_harness Catch2::Catch2 criminowl_options)
+  # The shared CC0 test data (../shared/data: HDRIs). Found beside the checkout, or where
+  # $CRIMINOWL_DATA_DIR or -DCRIMINOWL_DATA_DIR says; the tests that need it fail (never skip)
+  # when it is missing, naming the path.
+  set(CRIMINOWL_DATA_DIR "" CACHE PATH "Shared test data (hdri/studio.exr ...); default ../shared/data")
+  if(NOT CRIMINOWL_DATA_DIR)
+    foreach(candidate "$ENV{CRIMINOWL_DATA_DIR}" "${PROJECT_SOURCE_DIR}/../shared/data" "/work/shared/data")
+      if(candidate AND EXISTS "${candidate}/hdri/studio.exr")
+        get_filename_component(CRIMINOWL_DATA_DIR "${candidate}" ABSOLUTE)
+        break()
+      endif()
+    endforeach()
+  endif()
+  if(NOT CRIMINOWL_DATA_DIR)
+    message(WARNING "shared test data not found (set CRIMINOWL_DATA_DIR): the HDRI tests will fail")
+    set(CRIMINOWL_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data")
+  endif()
   target_compile_definitions(criminowl_tests PRIVATE
+    CRIMINOWL_DATA_DIR="${CRIMINOWL_DATA_DIR}"
     CRIMINOWL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CRIMINOWL_CLI="$<TARGET_FILE:criminowl>"
     CRIMINOWL_GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}")

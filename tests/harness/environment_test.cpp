@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kHdriDir = CRIMINOWL_SOURCE_DIR "/../shared/data/hdri/";
+const std::string kHdriDir = CRIMINOWL_DATA_DIR "/hdri/";
 
 // The midpoint rule over theta with H rows integrates sin(theta) with relative error below
 // (pi/H)^2 / 24: 4.1e-4 for the 32 rows of a uniform environment. 1e-3 holds it with margin.

@@ -24,7 +24,7 @@ using criminowl::harness::IblParams;
 namespace tol = criminowl::harness::tol;
 namespace fs = std::filesystem;
 
-const fs::path kHdriDir = fs::path(CRIMINOWL_SOURCE_DIR) / ".." / "shared" / "data" / "hdri";
+const fs::path kHdriDir = fs::path(CRIMINOWL_DATA_DIR) / "hdri";
 
 IblMaps run(const criminowl::harness::ImageRGB& image, const IblParams& params) {
   static criminowl::harness::ShaderLibrary library;
