@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "harness/gl_context.hpp"
+#include "harness/owl_mesh.hpp"
 #include "harness/shader.hpp"
 #include "harness/tess_pipeline.hpp"
 #include "harness/tolerances_geometry.hpp"
@@ -182,6 +183,36 @@ TEST_CASE("tess_pipeline: patches without the eye mask are not subdivided", "[ge
   CHECK(without_rule == input * triangles_for_levels(8, 8, 8, 8));
   CHECK(with_rule < without_rule);
   CHECK(input == 320);  // the figures of the closing note are for this mesh
+}
+
+TEST_CASE("tess_pipeline: on the procedural owl only the eye regions are subdivided", "[geometry][tess_pipeline][gpu]") {
+  TessPipeline* pipeline = pipeline_or_skip();
+  if (!pipeline) return;
+  criminowl::harness::OwlOptions options;
+  options.frames = 1;
+  const MorphMesh owl = criminowl::harness::generate_owl(options);
+  REQUIRE(owl.eyes.size() == 2);
+  pipeline->upload(owl);
+  TessSettings s;
+  s.eyes = owl.eyes;
+  s.max_level = 8;
+  const size_t input = owl.triangles.size();
+  const uint64_t with_rule = pipeline->count_primitives(s);
+  TessSettings dense = s;
+  dense.eye_mask_rule = false;
+  const uint64_t without_rule = pipeline->count_primitives(dense);
+  // Patches whose CPU levels are all exactly 1 (no eye near any of their edges).
+  size_t untouched = 0;
+  for (size_t t = 0; t < input; ++t) untouched += cpu_patch_levels<double>(owl, t, s) == glm::dvec4(1);
+  UNSCOPED_INFO("owl: " << input << " triangles in, " << with_rule << " with the eye-mask rule (" << input - untouched
+                        << " patches subdivided), " << without_rule << " at level 8 everywhere");
+  CHECK(without_rule == input * triangles_for_levels(8, 8, 8, 8));
+  // The eyes are two discs of radius 0.07 on a unit-height owl, the mask reaching 1.25 (1 + 0.25)
+  // radii: a few percent of its patches (5.9% measured), nowhere near all of them.
+  CHECK(untouched < input);
+  CHECK(input - untouched < input / 10);
+  CHECK(with_rule > input);
+  CHECK(with_rule < without_rule / 10);
 }
 
 TEST_CASE("tess_pipeline: two patches sharing an edge give bit-identical positions on it", "[geometry][tess_pipeline][gpu]") {
