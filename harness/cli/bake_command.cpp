@@ -4,7 +4,6 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -209,7 +208,19 @@ int bake(const BakeArgs& args, std::ostream& out) {
   }
 
   if (!args.out.empty()) {
+    std::error_code ec;
+    const bool created = !fs::exists(args.out, ec);
     fs::create_directories(args.out);
+    // A directory made here and left empty by a failed write goes again (fs::remove keeps a
+    // non-empty one).
+    struct RemoveIfEmpty {
+      fs::path dir;
+      bool armed;
+      ~RemoveIfEmpty() {
+        std::error_code ignored;
+        if (armed) fs::remove(dir, ignored);
+      }
+    } cleanup{args.out, created};
     StagedFiles files(args.out);
     const auto size = volume.texture_size();
     nlohmann::json header = {
@@ -250,6 +261,7 @@ int bake(const BakeArgs& args, std::ostream& out) {
     albedo.close();
     json.close();
     for (const auto& path : files.commit()) out << "wrote " << path << '\n';
+    cleanup.armed = false;
   }
   return exit_ok;
 }
