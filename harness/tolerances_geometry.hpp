@@ -31,6 +31,9 @@ constexpr double kTessLevelAbs = 2e-5;
 constexpr double kMorphWeightsAbs = 1e-6;
 // Two products and a sum of terms <= 2: 0.5 ULP(2) + 0.5 ULP(2) + 0.5 ULP(4) = 5e-7.
 constexpr double kMorphBlendAbs = 1e-6;
+// gl_TessCoord's three components sum to 1 up to the tessellator's float roundings of u, v and
+// 1 - u - v (one or two ULP of 1 each): 2e-6 is generous and still catches a wrong component.
+constexpr double kTessCoordSumAbs = 2e-6;
 
 // The double mirror against an independent long-double evaluation of the same formula: double's
 // unit roundoff 1.1e-16 times a few dozen operations on values <= 4, with a wide margin.

@@ -70,6 +70,11 @@ constexpr double kIblIrradianceRelative = 1e-2;
 // SH9 coefficients against the reference's projection of the equirect texels: the same resampling
 // and box averaging, relative to L00 (measured 2.3e-3).
 constexpr double kIblShCoefficientRelative = 1e-2;
+// The SH irradiance map (Eq. 13 with the paper's 6-digit constants, in float) against Eq. 12 in
+// double on the same coefficients: the constants' rounding (a few 1e-6 relative) and ten float
+// products and sums (kShIrradianceAbs on E up to about 25, relative to the studio's mean, about
+// 0.5): 1e-4.
+constexpr double kIblShMapRelative = 1e-4;
 // Prefiltered mip 0 (roughness 0, one texel read): a cube texel (2.8 degrees at 32 x 32) is the mean
 // of 4 bilinear samples of the equirect, the reference one bilinear sample at its centre; at a
 // softbox edge the radiance changes by about its range across a texel (measured 5.4e-2).

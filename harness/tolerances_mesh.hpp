@@ -7,6 +7,9 @@ namespace criminowl::harness::tol {
 // A normal normalised in double and rounded to float: each component off by half an ulp of a
 // value <= 1 (2^-25), the length by about 1e-7.
 constexpr double kNormalRounding = 1e-6;
+// The owl is scaled to unit height and centred in double, then rounded to float: half an ulp of
+// coordinates <= 0.6 (3.6e-8) on each end of the box, so height and centre are off by < 1e-7.
+constexpr double kOwlScaleRounding = 1e-6;
 // A vertex of an eye disc is computed on the disc's plane in double, then rounded to float: half
 // an ulp of |p| <= 0.6 per component (3.6e-8), and the distance's own dot product in float adds a
 // few ulps of the same size. Any carving relief is 1e-3 or more.

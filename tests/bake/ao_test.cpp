@@ -58,6 +58,11 @@ Scene box_on_floor() {
 // 1/64 of the hemisphere's weight. Mean and max bounds:
 constexpr double kAoMeanVsRays = 0.01;
 constexpr double kAoMaxVsRays = 0.1;
+// AO is visible / total in float, both sums of the same cosines when nothing is hidden: exactly 1
+// then, up to the division's rounding; the directions are unit float vectors to a few ULP.
+constexpr double kFloatUnit = 1e-6;
+// 256 Fibonacci directions: their mean vector is O(1/n) from 0 (a hemisphere would give 0.5).
+constexpr double kFibonacciMean = 0.01;
 
 }  // namespace
 
@@ -95,7 +100,7 @@ TEST_CASE("ao: the depth-map bake matches ray casting and sees the box's occlusi
       if (glm::length(scene.positions[i] - p) < glm::length(scene.positions[best] - p)) best = i;
     return best;
   };
-  CHECK(gpu.ao[nearest({0, 0.6f, 0})] == Approx(1.0).margin(1e-6));
+  CHECK(gpu.ao[nearest({0, 0.6f, 0})] == Approx(1.0).margin(kFloatUnit));
   const size_t foot = nearest({0.375f, 0, 0});  // floor vertex 0.075 from the right wall
   REQUIRE(foot < scene.floor_vertices);
   CHECK(cpu[foot] < 0.75);
@@ -120,11 +125,11 @@ TEST_CASE("ao: directions cover the sphere evenly", "[bake][ao]") {
   const auto dirs = ao_directions(256);
   glm::dvec3 sum(0);
   for (const auto& d : dirs) {
-    REQUIRE(glm::length(d) == Approx(1.0).margin(1e-6));
+    REQUIRE(glm::length(d) == Approx(1.0).margin(kFloatUnit));
     sum += glm::dvec3(d);
   }
   // Evenly spread unit vectors sum to nearly nothing; a hemisphere's worth would sum to n/2.
-  CHECK(glm::length(sum) / 256 < 0.01);
+  CHECK(glm::length(sum) / 256 < kFibonacciMean);
   size_t up = 0;
   for (const auto& d : dirs) up += d.y > 0;
   CHECK(up == 128);

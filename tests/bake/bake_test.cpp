@@ -27,6 +27,9 @@ BakeSettings small_settings(BakeFormat format) {
   return s;
 }
 
+// bake_bounds works in float: a few roundings of values near 2, relative 1e-6 at most; 1e-5 holds.
+constexpr double kBoundsFloat = 1e-5;
+
 struct Diff {
   double max_albedo = 0, max_height = 0, max_gradient = 0;
 };
@@ -38,9 +41,9 @@ TEST_CASE("bake: bounds enclose the points with the voxel margin", "[bake]") {
   const Box box = bake_bounds(points, 32, 2.0f);
   // 2 voxels of the 32 on each side: the inner 28 voxels span the points' box exactly.
   const glm::vec3 voxel = box.extent() / 32.0f;
-  CHECK(box.lo.x == Approx(-1 - 2 * voxel.x).epsilon(1e-5));
-  CHECK(box.hi.y == Approx(2 + 2 * voxel.y).epsilon(1e-5));
-  CHECK(box.extent().x == Approx(2.0 * 32 / 28).epsilon(1e-5));
+  CHECK(box.lo.x == Approx(-1 - 2 * voxel.x).epsilon(kBoundsFloat));
+  CHECK(box.hi.y == Approx(2 + 2 * voxel.y).epsilon(kBoundsFloat));
+  CHECK(box.extent().x == Approx(2.0 * 32 / 28).epsilon(kBoundsFloat));
   CHECK_THROWS_AS(bake_bounds({}, 32), BakeError);
   CHECK_THROWS_AS(bake_bounds(points, 1), BakeError);
   // A flat mesh still gets a volume of finite thickness.
@@ -100,22 +103,28 @@ TEST_CASE("bake: slices and compute agree and both match the CPU reference bake"
     }
     CHECK(methods <= tol::bake_methods_agree(format));
 
-    Diff diff;
-    for (size_t i = 0; i < cpu.albedo_height.size(); ++i) {
-      const glm::dvec4 c = cpu.albedo_height[i];
-      for (int k = 0; k < 3; ++k) diff.max_albedo = std::max(diff.max_albedo, std::abs(double(a_slices[4 * i + size_t(k)]) - c[k]));
-      diff.max_height = std::max(diff.max_height, std::abs(double(a_slices[4 * i + 3]) - c.w));
-      if (format == BakeFormat::Rgba32f) {
-        const glm::dvec4 gpu(g_slices[4 * i], g_slices[4 * i + 1], g_slices[4 * i + 2], g_slices[4 * i + 3]);
+    // Both paths against the CPU (the agreement above bounds them together; this holds each alone).
+    for (const auto* textures : {&a_slices, &a_compute}) {
+      const auto& albedo = *textures;
+      const auto& gradient = textures == &a_slices ? g_slices : g_compute;
+      Diff diff;
+      for (size_t i = 0; i < cpu.albedo_height.size(); ++i) {
+        const glm::dvec4 c = cpu.albedo_height[i];
+        for (int k = 0; k < 3; ++k) diff.max_albedo = std::max(diff.max_albedo, std::abs(double(albedo[4 * i + size_t(k)]) - c[k]));
+        diff.max_height = std::max(diff.max_height, std::abs(double(albedo[4 * i + 3]) - c.w));
+        const glm::dvec4 gpu(gradient[4 * i], gradient[4 * i + 1], gradient[4 * i + 2], gradient[4 * i + 3]);
         const glm::dvec3 d = ref::decode_gradient(gpu) - ref::decode_gradient(cpu.gradient[i]);
         diff.max_gradient = std::max({diff.max_gradient, std::abs(d.x), std::abs(d.y), std::abs(d.z)});
       }
+      UNSCOPED_INFO((textures == &a_slices ? "slices" : "compute") << " max |gpu - cpu|: albedo " << diff.max_albedo
+                    << ", height " << diff.max_height << ", gradient " << diff.max_gradient << "; slices vs compute " << methods);
+      CHECK(diff.max_albedo <= tol::bake_albedo_vs_cpu(format));
+      CHECK(diff.max_height <= tol::bake_height_vs_cpu(format));
+      // The decoded gradient inherits the encoding's quantisation in RGBA8 and RGBA16F (a
+      // direction step of 2 half steps times |g| up to a few hundred): held to the float bound
+      // in RGBA32F only, where the encoding is exact enough for it.
+      if (format == BakeFormat::Rgba32f) CHECK(diff.max_gradient <= tol::bake_gradient_vs_cpu(min_step));
     }
-    UNSCOPED_INFO("max |gpu - cpu|: albedo " << diff.max_albedo << ", height " << diff.max_height << ", gradient "
-                                             << diff.max_gradient << "; slices vs compute " << methods);
-    CHECK(diff.max_albedo <= tol::bake_albedo_vs_cpu(format));
-    CHECK(diff.max_height <= tol::bake_height_vs_cpu(format));
-    CHECK(diff.max_gradient <= tol::bake_gradient_vs_cpu(min_step));
   }
 }
 

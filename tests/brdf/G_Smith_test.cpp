@@ -42,6 +42,16 @@ TEMPLATE_TEST_CASE("G_Smith: in [0, 1], symmetric, and the product of its two G1
     REQUIRE(g == G_Smith(l, v, k));
     REQUIRE(g == criminowl::G_SchlickGGX(v, k) * criminowl::G_SchlickGGX(l, k));
   }
+  // Against Schlick's G1 = x / (x (1 - k) + k), written out in long double, inside the domain.
+  const double unit = std::is_same<T, float>::value ? 0x1p-24 : 0x1p-53;
+  for (int i = 0; i < 20000; ++i) {
+    const T v = T(criminowl::test::uniform(rng, 1e-3, 1.0)), l = T(criminowl::test::uniform(rng, 1e-3, 1.0));
+    const T k = T(criminowl::test::uniform(rng, 1e-3, 1.0));
+    const auto g1 = [&](long double x) { return x / (x * (1 - (long double)k) + (long double)k); };
+    const long double exact = g1(v) * g1(l);
+    INFO("NoV " << v << " NoL " << l << " k " << k);
+    REQUIRE(std::abs((long double)G_Smith(v, l, k) - exact) <= criminowl::harness::tol::kGSmithUlp * unit * exact);
+  }
   // Lit and seen along the normal: nothing is masked.
   CHECK(G_Smith(T(1), T(1), T(0.3)) == T(1));
   CHECK(G_Smith(T(0), T(1), T(0.3)) == T(0));

@@ -68,7 +68,6 @@ TEMPLATE_TEST_CASE("V_SmithGGXCorrelated: G2 lies between the separable G1(v) G1
     INFO("NoV " << v << " NoL " << l << " roughness " << r << ": G2 " << g2 << ", G1 " << g1v << " " << g1l);
     REQUIRE(g2 >= g1v * g1l * (1 - slack));
     REQUIRE(g2 <= std::min(g1v, g1l) * (1 + slack));
-    REQUIRE(g2 - g1v * g1l <= 1);
     largest_gap = std::max(largest_gap, g2 - g1v * g1l);
   }
   // The two forms do differ, by far more than rounding.

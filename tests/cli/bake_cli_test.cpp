@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "tests/support/cli_support.hpp"
+#include "tests/support/gl_skip.hpp"
 
 using namespace criminowl::test;
 using Catch::Matchers::Contains;
@@ -18,6 +19,7 @@ const std::string kSmall = "bake --res 24 --triangles 2000 --points 2000 ";
 }  // namespace
 
 TEST_CASE("bake cli: dense bake prints memory time and error and writes the volume", "[cli][bake][gpu]") {
+  if (!gl_context_or_skip()) return;
   Scratch dir;
   const auto run = run_cli(dir, kSmall + "--format rgba8 --out vol --ao --ao-directions 16 --ao-map 64");
   INFO(run.out << run.err);
@@ -43,6 +45,7 @@ TEST_CASE("bake cli: dense bake prints memory time and error and writes the volu
 }
 
 TEST_CASE("bake cli: sparse bake reports bricks against dense and writes the indirection", "[cli][bake][gpu]") {
+  if (!gl_context_or_skip()) return;
   Scratch dir;
   const auto run = run_cli(dir, kSmall + "--layout sparse --method compute --no-gradient --out vol");
   INFO(run.out << run.err);
@@ -57,6 +60,7 @@ TEST_CASE("bake cli: sparse bake reports bricks against dense and writes the ind
 }
 
 TEST_CASE("bake cli: bad requests exit 2 naming the problem and write nothing", "[cli][bake][gpu]") {
+  if (!gl_context_or_skip()) return;
   Scratch dir;
   dir.write("broken.obj", "v 0 0 0\nv 1 0 0\nv 0 1 x\nf 1 2 3\n");
   dir.write("file", "not a directory\n");

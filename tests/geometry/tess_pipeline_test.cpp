@@ -118,7 +118,7 @@ TEST_CASE("tess_pipeline: the evaluation stage's transform feedback matches the 
     }
     INFO("mode " << int(mode) << ": " << out.size() << " vertices");
     CHECK(std::count(seen.begin(), seen.end(), true) == std::ptrdiff_t(mesh.triangles.size()));
-    CHECK(coord <= 2 * criminowl::harness::tol::kMorphBlendAbs);  // gl_TessCoord sums to 1 up to a rounding
+    CHECK(coord <= tol::kTessCoordSumAbs);
     CHECK(rest <= tol::kEvaluationStageAbs);
     CHECK(morphed <= tol::kEvaluationStageAbs);
     CHECK(normal <= tol::kEvaluationNormalAbs);
@@ -174,7 +174,8 @@ TEST_CASE("tess_pipeline: patches without the eye mask are not subdivided", "[ge
   // an integer (as on this mesh), else within the two roundings.
   CHECK(with_rule >= expected_lo);
   CHECK(with_rule <= expected_hi);
-  if (ambiguous == 0) CHECK(with_rule == expected);
+  REQUIRE(ambiguous == 0);  // true of this mesh; a mesh where it is not needs only the two bounds
+  CHECK(with_rule == expected);
 
   // Without the rule (every level max_level): what tessellating everywhere would cost.
   TessSettings dense = s;

@@ -25,6 +25,11 @@ const std::string kHdriDir = CRIMINOWL_DATA_DIR "/hdri/";
 // The midpoint rule over theta with H rows integrates sin(theta) with relative error below
 // (pi/H)^2 / 24: 4.1e-4 for the 32 rows of a uniform environment. 1e-3 holds it with margin.
 constexpr double kMidpointSolidAngle = 1e-3;
+// Sums and products of a few doubles of magnitude <= 4: a few ULP of double, far below 1e-12.
+constexpr double kDoubleArithmetic = 1e-12;
+// An 8-bit PNG value read back as float: the float nearest k / 255, within 1e-7 of it; 1e-6 leaves
+// room for a reader that divides in float.
+constexpr double kEightBitReadBack = 1e-6;
 
 bool all_clean(const ImageRGB& image) {
   for (const float v : image.texels)
@@ -79,7 +84,7 @@ TEST_CASE("environment: sanitise counts each bad texel once and zeroes only bad 
   // of texel 0 raised to 0, weighted by Rec. 709 green and row 0's solid angle over 4 pi.
   const double pi = criminowl::kPi;
   const double row0 = (2 * pi / 4) * (pi / 2) * std::sin(pi / 4) / (4 * pi);
-  CHECK(stats.energy_after - stats.energy_before == Approx(0.7152 * 2 * row0).epsilon(1e-12));
+  CHECK(stats.energy_after - stats.energy_before == Approx(0.7152 * 2 * row0).epsilon(kDoubleArithmetic));
 }
 
 TEST_CASE("environment: uniform:R,G,B is constant and has the energy of its luminance", "[harness][environment]") {
@@ -137,7 +142,7 @@ TEST_CASE("environment: missing truncated and non-image files are errors naming 
 }
 
 TEST_CASE("environment: equirect directions follow the documented convention", "[harness][environment]") {
-  const auto near = [](glm::dvec3 a, glm::dvec3 b) { return glm::length(a - b) < 1e-12; };
+  const auto near = [](glm::dvec3 a, glm::dvec3 b) { return glm::length(a - b) < kDoubleArithmetic; };
   CHECK(near(equirect_direction(0.5, 0.5), {0, 0, -1}));
   CHECK(near(equirect_direction(0.75, 0.5), {1, 0, 0}));
   CHECK(near(equirect_direction(0.25, 0.5), {-1, 0, 0}));
@@ -183,7 +188,7 @@ TEST_CASE("image_io: EXR and PNG writes round-trip and fail without leaving file
   write_png(png, 3, 2, 1, grey.data());
   const auto png_back = read_image(png);
   REQUIRE(png_back.texels.size() == 6);
-  CHECK(png_back.texels[1] == Approx(128.0 / 255).margin(1e-6));
+  CHECK(png_back.texels[1] == Approx(128.0 / 255).margin(kEightBitReadBack));
   CHECK(png_back.texels[3] == 1.0f);  // clamped
   CHECK(png_back.texels[4] == 0.0f);
 

@@ -14,6 +14,9 @@
 
 namespace {
 
+// A texel's solid angle in double: four atan2 of values <= 1 and their sums, a few ULP of 0.1 sr.
+constexpr double kSolidAngleDouble = 1e-15;
+
 using criminowl::kPi;  // criminowl/math/constants: pi in double
 // double: a division and a normalisation of values near 1.
 constexpr double kRoundTripDouble = 1e-14;
@@ -57,7 +60,7 @@ TEMPLATE_TEST_CASE("cubeTexelSolidAngle: the texels of a cube cover the sphere",
                                                            T(size)));
     INFO("face size " << size);
     // Each texel within the registered absolute bound (float) or a few ULP (double).
-    const double per_texel = std::is_same<T, float>::value ? criminowl::harness::tol::kCubeTexelSolidAngleAbs : 1e-15;
+    const double per_texel = std::is_same<T, float>::value ? criminowl::harness::tol::kCubeTexelSolidAngleAbs : kSolidAngleDouble;
     CHECK(std::abs(total - 4 * kPi) <= 6.0 * size * size * per_texel);
   }
 }

@@ -43,12 +43,13 @@ TEMPLATE_TEST_CASE("equirect: dirToEquirect inverts equirectToDir away from the 
     }
 }
 
-TEST_CASE("equirect: the poles and the zero vector map to the top and bottom rows", "[ibl][equirect]") {
+TEST_CASE("equirect: the poles map to the top and bottom rows and the zero vector to +Z on the seam", "[ibl][equirect]") {
   CHECK(criminowl::dirToEquirect(glm::vec3(0, 1, 0)).y == 0.0f);
   CHECK(criminowl::dirToEquirect(glm::vec3(0, -1, 0)).y == 1.0f);
   // The zero vector is +Z (dirToEquirect takes +Z where safenormalize gives no direction): the seam, u = 1 (atan(0, -1) = pi), on the horizon.
   const glm::vec2 zero = criminowl::dirToEquirect(glm::vec3(0));
   CHECK(std::abs(zero.y - 0.5f) <= float(criminowl::harness::tol::kDirToEquirectAbs));
+  CHECK(std::abs(zero.x - 1.0f) <= float(criminowl::harness::tol::kDirToEquirectAbs));
 }
 
 TEST_CASE("dirToEquirect: passes check on every backend", "[ibl][equirect][gpu]") {

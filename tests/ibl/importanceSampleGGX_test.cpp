@@ -15,6 +15,11 @@
 
 namespace {
 
+// tangentToWorld's rotated dot products: each term a few roundings of unit values, the frame
+// itself from safenormalize (16 ULP): about 8e-6 in float, 1e-13 in double.
+constexpr double kRotationFloat = 8e-6;
+constexpr double kRotationDouble = 1e-13;
+
 using criminowl::kPi;  // criminowl/math/constants: pi in double
 const double kRoughnesses[] = {0, 1e-4, 0.045, 0.1, 0.5, 1};
 
@@ -86,7 +91,7 @@ TEMPLATE_TEST_CASE("tangentToWorld: maps +Z to N and keeps angles", "[ibl][impor
   using T = TestType;
   using V = glm::vec<3, T>;
   // A rotation of unit vectors: dot products survive up to a few roundings of each term.
-  const double tolerance = std::is_same<T, float>::value ? 8e-6 : 1e-13;
+  const double tolerance = std::is_same<T, float>::value ? kRotationFloat : kRotationDouble;
   std::mt19937_64 rng(criminowl::test::kSeed);
   auto random_unit = [&] {
     V v;

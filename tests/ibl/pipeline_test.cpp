@@ -4,6 +4,7 @@
 #include <stdlib.h>  // mkdtemp (POSIX)
 
 #include <catch2/catch.hpp>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -115,8 +116,8 @@ TEST_CASE("pipeline: irradiance and SH9 and prefiltered texels and the LUT agree
       mean);
   CHECK(irradiance_error <= tol::kIblIrradianceRelative);
 
-  // SH9: the GPU's coefficients against the reference's projection, its irradiance against the
-  // reference's Eq. 12, and (reported) against the convolution.
+  // SH9: the GPU's coefficients against the reference's projection, the irradiance map against
+  // the reference's Eq. 12 on those coefficients, and (reported) against the convolution.
   const auto coefficients = criminowl::reference::project_sh9(ref);
   double sh_coefficient_error = 0;
   for (size_t i = 0; i < 9; ++i)
@@ -124,6 +125,18 @@ TEST_CASE("pipeline: irradiance and SH9 and prefiltered texels and the LUT agree
       sh_coefficient_error = std::max(
           sh_coefficient_error, std::abs(double(maps.sh9[i][c]) - coefficients[i][c]) / std::abs(coefficients[0][c]));
   CHECK(sh_coefficient_error <= tol::kIblShCoefficientRelative);
+  // The SH irradiance map against Eq. 12 evaluated in double on the GPU's own coefficients: the
+  // map's pass apart from the projection (checked just above).
+  std::array<glm::dvec3, 9> gpu_coefficients;
+  for (size_t i = 0; i < 9; ++i) gpu_coefficients[i] = glm::dvec3(maps.sh9[i]);
+  const double sh_map_error = max_relative(
+      maps.sh_irradiance,
+      [&](int f, int i, int j) {
+        return criminowl::reference::sh9_irradiance(gpu_coefficients, maps.sh_irradiance.direction(f, i, j));
+      },
+      mean);
+  UNSCOPED_INFO("SH irradiance map vs Eq. 12 on its coefficients: " << sh_map_error);
+  CHECK(sh_map_error <= tol::kIblShMapRelative);
   const double sh_vs_convolution = max_relative(
       maps.sh_irradiance, [&](int f, int i, int j) { return glm::dvec3(maps.irradiance.texel(f, i, j)); }, mean);
 

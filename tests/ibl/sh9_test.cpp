@@ -16,6 +16,9 @@ using criminowl::kPi;  // criminowl/math/constants: pi in double
 // The paper's constants have 6 significant digits: relative 1e-6 of each term, plus the
 // quadrature of the orthonormality test (a 400 x 200 midpoint grid of smooth quadratics: 1e-5).
 constexpr double kRoundedConstants = 2e-6;
+// Eq. 13 with the paper's 6-digit constants against Eq. 12 in double: each term off by about
+// 1e-6 of itself, the terms summing to at most about 8 in magnitude over coefficients in [-1, 1].
+constexpr double kEq13VsEq12 = 10 * kRoundedConstants;
 constexpr double kOrthonormality = 1e-4;
 // Irradiance within 1 +- 1e-3 for a uniform environment (issue 4).
 constexpr double kFurnace = 1e-3;
@@ -89,8 +92,7 @@ TEST_CASE("shIrradiance: Eq. 13 agrees with Eq. 12 of the reference for any coef
     const double mine = criminowl::shIrradiance(n, v4(c, 0), v4(c, 4), c[8]);
     const double reference = criminowl::reference::sh9_irradiance(rgb, n).x;
     INFO("n = " << n.x << ", " << n.y << ", " << n.z);
-    // 6-digit constants: relative 1e-6 of each term, terms summing to at most about 8.
-    CHECK(std::abs(mine - reference) <= 10 * kRoundedConstants);
+    CHECK(std::abs(mine - reference) <= kEq13VsEq12);
   }
 }
 

@@ -158,10 +158,10 @@ TEST_CASE("owl_mesh: centred at unit height facing +z with tufts and beak and fe
   const auto& rest = default_owl().positions.front();
   glm::vec3 lo(rest.front()), hi(rest.front());
   for (const auto& p : rest) lo = glm::min(lo, p), hi = glm::max(hi, p);
-  CHECK(hi.y - lo.y == Approx(1).margin(tol::kNormalRounding));
-  CHECK(std::fabs(lo.x + hi.x) <= tol::kNormalRounding);
-  CHECK(std::fabs(lo.y + hi.y) <= tol::kNormalRounding);
-  CHECK(std::fabs(lo.z + hi.z) <= tol::kNormalRounding);
+  CHECK(hi.y - lo.y == Approx(1).margin(tol::kOwlScaleRounding));
+  CHECK(std::fabs(lo.x + hi.x) <= tol::kOwlScaleRounding);
+  CHECK(std::fabs(lo.y + hi.y) <= tol::kOwlScaleRounding);
+  CHECK(std::fabs(lo.z + hi.z) <= tol::kOwlScaleRounding);
   float tuft_left = -1, tuft_right = -1, crown = -1, front_z = -1, feet_mid = -1, feet_side = -1;
   glm::vec3 front(0);
   for (const auto& p : rest) {
