@@ -71,7 +71,7 @@ TEMPLATE_TEST_CASE("blendTessellation: wild inputs stay finite", "[geometry][ble
     const Vec3<T> n0 = i % 3 ? wild_point<T>(rng) : Vec3<T>(0), n1 = wild_point<T>(rng), n2 = wild_point<T>(rng);
     const Vec3<T> r = blendTessellation(p0, p1, p2, n0, n1, n2, wild_point<T>(rng), T(criminowl::test::wild(rng)),
                                         T(criminowl::test::wild(rng)));
-    REQUIRE((std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.z)));
+    REQUIRE(criminowl::test::finite(r));
   }
 }
 

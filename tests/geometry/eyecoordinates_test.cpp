@@ -66,7 +66,7 @@ TEMPLATE_TEST_CASE("eyeCoordinates: wild inputs stay finite", "[geometry][eyeCoo
   for (int i = 0; i < 100000; ++i) {
     const Vec3<T> r = eyeCoordinates(wild_point<T>(rng), wild_point<T>(rng), wild_point<T>(rng), wild_point<T>(rng),
                                      T(criminowl::test::wild(rng)));
-    REQUIRE((std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.z)));
+    REQUIRE(criminowl::test::finite(r));
   }
 }
 

@@ -45,6 +45,12 @@ inline void require_geometry_check(const harness::FunctionSpec& spec, harness::G
 template <class T>
 using Vec3 = glm::vec<3, T>;
 
+// Every component finite.
+template <class T>
+bool finite(const Vec3<T>& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
 // A point with float-exact components uniform in [lo, hi]^3.
 template <class T>
 Vec3<T> random_point(std::mt19937_64& rng, double lo, double hi) {

@@ -17,15 +17,11 @@ using criminowl::flatTessellation;
 using criminowl::phongTessellation;
 using criminowl::test::random_barycentric;
 using criminowl::test::random_point;
+using criminowl::test::finite;
 using criminowl::test::Vec3;
 using criminowl::test::wild_point;
 
 constexpr int kTrials = 100000;
-
-template <class T>
-bool finite(const Vec3<T>& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
 
 template <class T>
 Vec3<T> random_normal(std::mt19937_64& rng) {
