@@ -131,6 +131,7 @@ const Registry& library_registry() {
     register_brdf(r);
     register_ibl(r);
     register_geometry(r);
+    register_color(r);
     return r;
   }();
   return registry;

@@ -154,6 +154,7 @@ void register_wood(Registry& registry);
 void register_brdf(Registry& registry);
 void register_ibl(Registry& registry);
 void register_geometry(Registry& registry);
+void register_color(Registry& registry);
 
 // ---- define<Sig>: the typed front end ------------------------------------------------------------
 
