@@ -64,13 +64,22 @@ else()
 endif()
 target_include_directories(criminowl_harness PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(criminowl_harness
-  PUBLIC criminowl::mirror criminowl::glsl PkgConfig::EPOXY Threads::Threads
+  PUBLIC criminowl::mirror criminowl::glsl PkgConfig::EPOXY Threads::Threads nlohmann_json::nlohmann_json
   PRIVATE glfw PkgConfig::OIIO tinyobjloader::tinyobjloader criminowl_options)
 
 # ---- criminowl: the CLI ----------------------------------------------------------------------------
 file(GLOB CRIMINOWL_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/harness/cli/*.cpp)
 add_executable(criminowl ${CRIMINOWL_CLI_SOURCES})
 target_link_libraries(criminowl PRIVATE criminowl_harness CLI11::CLI11 nlohmann_json::nlohmann_json criminowl_options)
+
+# ---- criminowl demo: the GLFW + Dear ImGui window, built into the CLI only --------------------------
+# harness/demo/*.cpp join the CLI, not criminowl_harness, so criminowl_tests does not link ImGui.
+# Debian's libimgui-dev is a static libimgui.a with the GLFW and OpenGL3 backends compiled in (the
+# OpenGL3 backend loads GL itself through dlopen) and a pkg-config file.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+file(GLOB CRIMINOWL_DEMO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/harness/demo/*.cpp)
+target_sources(criminowl PRIVATE ${CRIMINOWL_DEMO_SOURCES})
+target_link_libraries(criminowl PRIVATE PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
 
 # ---- tests --------------------------------------------------------------------------------------------
 if(CRIMINOWL_BUILD_TESTS)

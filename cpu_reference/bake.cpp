@@ -16,13 +16,13 @@ glm::vec3 voxel_position(const harness::BakeSettings& s, glm::ivec3 voxel) {
   return s.bounds.lo + t * (s.bounds.hi - s.bounds.lo);
 }
 
-glm::dvec4 albedo_height_texel(const WoodParams& wood, glm::vec3 p) {
-  const glm::dvec4 w = criminowl::wood(glm::dvec3(p), wood);
+glm::dvec4 albedo_height_texel(const WoodParams& wood, glm::vec3 p, const harness::ChipEyeBias& chips) {
+  const glm::dvec4 w = harness::owl_wood(glm::dvec3(p), wood, chips);
   return {w.x, w.y, w.z, 0.5 + 0.5 * w.w};
 }
 
-glm::dvec4 gradient_texel(const WoodParams& wood, glm::vec3 p, glm::vec3 step) {
-  const auto h = [&](glm::vec3 q) { return criminowl::wood(glm::dvec3(q), wood).w; };
+glm::dvec4 gradient_texel(const WoodParams& wood, glm::vec3 p, glm::vec3 step, const harness::ChipEyeBias& chips) {
+  const auto h = [&](glm::vec3 q) { return harness::owl_wood(glm::dvec3(q), wood, chips).w; };
   const glm::vec3 dx(step.x, 0, 0), dy(0, step.y, 0), dz(0, 0, step.z);
   const glm::dvec3 g = glm::dvec3(h(p + dx) - h(p - dx), h(p + dy) - h(p - dy), h(p + dz) - h(p - dz)) /
                        (2.0 * glm::dvec3(step));
@@ -40,9 +40,9 @@ glm::dvec3 decode_gradient(const glm::dvec4& texel) {
   return length > 0 ? direction / length * magnitude : glm::dvec3(0);
 }
 
-glm::dvec3 live_gradient(const WoodParams& wood, glm::dvec3 p) {
+glm::dvec3 live_gradient(const WoodParams& wood, glm::dvec3 p, const harness::ChipEyeBias& chips) {
   constexpr double h = 1e-4;
-  const auto height = [&](glm::dvec3 q) { return criminowl::wood(q, wood).w; };
+  const auto height = [&](glm::dvec3 q) { return harness::owl_wood(q, wood, chips).w; };
   return glm::dvec3(height(p + glm::dvec3(h, 0, 0)) - height(p - glm::dvec3(h, 0, 0)),
                     height(p + glm::dvec3(0, h, 0)) - height(p - glm::dvec3(0, h, 0)),
                     height(p + glm::dvec3(0, 0, h)) - height(p - glm::dvec3(0, 0, h))) /
@@ -67,8 +67,8 @@ CpuVolume bake_wood(const harness::BakeSettings& s, unsigned threads) {
         for (int x = 0; x < s.resolution.x; ++x) {
           const glm::vec3 p = voxel_position(s, {x, y, z});
           const size_t i = volume.index(x, y, z);
-          volume.albedo_height[i] = albedo_height_texel(s.wood, p);
-          if (s.gradient) volume.gradient[i] = gradient_texel(s.wood, p, step);
+          volume.albedo_height[i] = albedo_height_texel(s.wood, p, s.chips);
+          if (s.gradient) volume.gradient[i] = gradient_texel(s.wood, p, step, s.chips);
         }
       }
     }

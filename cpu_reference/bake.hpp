@@ -31,8 +31,8 @@ CpuVolume bake_wood(const harness::BakeSettings& settings, unsigned threads = 0)
 glm::vec3 voxel_position(const harness::BakeSettings& settings, glm::ivec3 voxel);
 
 // The two texels at p (float inputs, double evaluation), as the shader computes them.
-glm::dvec4 albedo_height_texel(const WoodParams& wood, glm::vec3 p);
-glm::dvec4 gradient_texel(const WoodParams& wood, glm::vec3 p, glm::vec3 step);
+glm::dvec4 albedo_height_texel(const WoodParams& wood, glm::vec3 p, const harness::ChipEyeBias& chips = {});
+glm::dvec4 gradient_texel(const WoodParams& wood, glm::vec3 p, glm::vec3 step, const harness::ChipEyeBias& chips = {});
 
 // The gradient a texel 1 encodes: direction (0.5 + 0.5 g/|g|) and magnitude |g| / (|g| + 8).
 glm::dvec3 decode_gradient(const glm::dvec4& texel);
@@ -42,7 +42,7 @@ glm::dvec3 decode_gradient(const glm::dvec4& texel);
 // scratches': frequency 24, 4 octaves, period 1/192) is 50 steps long, so the truncation error,
 // (2 pi f h)^2 / 6 relative for a sine of frequency f, stays below 3e-4 there and far below for
 // the coarser layers, while double rounding over 1e-4 stays near 1e-12 relative.
-glm::dvec3 live_gradient(const WoodParams& wood, glm::dvec3 p);
+glm::dvec3 live_gradient(const WoodParams& wood, glm::dvec3 p, const harness::ChipEyeBias& chips = {});
 
 // glsl/owl/bake_wood.glsl's kBakeGradientScale.
 constexpr double kBakeGradientScale = 8.0;

@@ -47,6 +47,20 @@ void set_common_uniforms(const Program& program, const BakeSettings& settings) {
   glUniform3fv(program.uniform("uBoundsHi"), 1, &settings.bounds.hi.x);
   glUniform3i(program.uniform("uResolution"), settings.resolution.x, settings.resolution.y, settings.resolution.z);
   glUniform1i(program.uniform("uGradientTaps"), settings.gradient ? 7 : 1);
+  // glsl/owl/owl_wood.glsl's chip bias and the eyes it reads (glsl/owl/owl_eyes.glsl).
+  const auto& chips = settings.chips;
+  const int eyes = int(std::min<size_t>(chips.eyes.size(), 4));
+  glUniform1i(program.uniform("uEyeCount"), eyes);
+  for (int i = 0; i < eyes; ++i) {
+    const EyeFrame& e = chips.eyes[size_t(i)];
+    const std::string index = "[" + std::to_string(i) + "]";
+    glUniform3fv(program.uniform(("uEyeCentre" + index).c_str()), 1, &e.centre.x);
+    glUniform3fv(program.uniform(("uEyeAxis" + index).c_str()), 1, &e.axis.x);
+    glUniform3fv(program.uniform(("uEyeUp" + index).c_str()), 1, &e.up.x);
+    glUniform1f(program.uniform(("uEyeRadius" + index).c_str()), e.radius);
+  }
+  glUniform1f(program.uniform("uChipEyeBias"), chips.bias);
+  glUniform1f(program.uniform("uChipEyeReach"), chips.reach);
 }
 
 void set_layout_uniforms(const Program& program, const BakedVolume& volume) {

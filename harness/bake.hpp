@@ -14,6 +14,7 @@
 
 #include "criminowl/wood/woodparams.hpp"
 #include "harness/gl_objects.hpp"
+#include "harness/owl_wood.hpp"
 
 namespace criminowl::harness {
 
@@ -46,6 +47,7 @@ struct BakeSettings {
   Box bounds{glm::vec3(-1), glm::vec3(1)};
   WoodParams wood = woodDefaults();
   bool gradient = true;  // also bake texel 1 (six more wood evaluations per voxel)
+  ChipEyeBias chips;     // the owl's chips biased around its eyes (glsl/owl/owl_wood.glsl); none by default
 };
 
 // Checks a bake request against the GL limits (GL_MAX_3D_TEXTURE_SIZE) and the memory the two

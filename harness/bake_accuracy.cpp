@@ -52,8 +52,8 @@ BakeAccuracy measure_bake_accuracy(const BakedVolume& volume, const std::vector<
     constexpr size_t kChunk = 256;
     for (size_t first; (first = next.fetch_add(kChunk)) < points.size();) {
       for (size_t i = first; i < std::min(points.size(), first + kChunk); ++i) {
-        live[i] = criminowl::wood(glm::dvec3(points[i]), volume.settings.wood);
-        if (!live_gradient.empty()) live_gradient[i] = cpu_reference::live_gradient(volume.settings.wood, glm::dvec3(points[i]));
+        live[i] = owl_wood(glm::dvec3(points[i]), volume.settings.wood, volume.settings.chips);
+        if (!live_gradient.empty()) live_gradient[i] = cpu_reference::live_gradient(volume.settings.wood, glm::dvec3(points[i]), volume.settings.chips);
       }
     }
   };

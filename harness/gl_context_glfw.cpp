@@ -8,6 +8,7 @@
 #include <string>
 
 #include "harness/gl_context.hpp"
+#include "harness/gl_context_glfw.hpp"
 
 namespace criminowl::harness {
 
@@ -66,6 +67,11 @@ class GlfwContext final : public GlContext {
 std::unique_ptr<GlContext> create_window_context(int width, int height, const std::string& title,
                                                  const ContextRequest& request) {
   return std::make_unique<GlfwContext>(width, height, title, request, true);
+}
+
+GLFWwindow* glfw_window(GlContext& context) {
+  if (auto* glfw = dynamic_cast<GlfwContext*>(&context)) return glfw->window();
+  throw ContextError("glfw_window: the context's backend is " + context.backend() + ", not glfw");
 }
 
 std::unique_ptr<GlContext> create_glfw_hidden_context(const ContextRequest& request) {

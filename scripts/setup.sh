@@ -8,7 +8,7 @@ packages=(
   libglm-dev libglfw3-dev catch2 libopenimageio-dev openimageio-tools
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev
   libcli11-dev libtinyobjloader-dev glslang-tools libbenchmark-dev
-  nlohmann-json3-dev xvfb xauth
+  nlohmann-json3-dev xvfb xauth libimgui-dev python3-matplotlib python3-numpy
 )
 
 missing=()

@@ -23,7 +23,7 @@
 #ifndef OWL_BAKE_WOOD
 #define OWL_BAKE_WOOD
 
-#include "criminowl/wood/wood.glsl"
+#include "owl/owl_wood.glsl"
 
 const float kBakeGradientScale = 8.0;
 
@@ -68,7 +68,7 @@ void bakeTexels(vec3 p, out vec4 albedoHeight, out vec4 gradient) {
     int axis = (tap - 1) / 2;
     vec3 offset = vec3(0.0);
     if (tap > 0) offset[axis] = (tap % 2 == 1) ? step[axis] : -step[axis];
-    vec4 w = wood(p + offset, bakeWood);
+    vec4 w = owlWood(p + offset, bakeWood);
     if (tap == 0) {
       albedoHeight = vec4(w.rgb, 0.5 + 0.5 * w.w);
     } else if (tap % 2 == 1) {

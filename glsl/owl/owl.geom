@@ -6,7 +6,9 @@
 //   owlPosition, owlNormal          morphed and displaced, object space: shading
 //   owlTessCoord                    the vertex's gl_TessCoord in its patch (weight .x on corner 0)
 //   owlFaceNormal                   the morphed, displaced triangle's own unit normal (flat)
-//   owlPatch                        the input triangle's index (flat)
+//   owlPatch                        gl_PrimitiveID of the evaluation stage (flat): the patch index on
+//                                   small meshes; llvmpipe's is not beyond some thousands of patches
+//   owlVertexIds                    the input triangle's three vertex indices (flat): use these
 // gl_Position = uObjectToClip * vec4(owlPosition, 1).
 #include "criminowl/math/safenormalize.glsl"
 
@@ -22,6 +24,7 @@ in OwlEvaluated {
   vec3 normal;
   vec3 tessCoord;
   flat int patchId;
+  flat ivec3 vertexIds;
 } gIn[];
 
 out vec3 owlRestPosition;
@@ -31,6 +34,7 @@ out vec3 owlNormal;
 out vec3 owlTessCoord;
 flat out vec3 owlFaceNormal;
 flat out int owlPatch;
+flat out ivec3 owlVertexIds;
 
 void main() {
   vec3 face = safenormalize(cross(gIn[1].position - gIn[0].position, gIn[2].position - gIn[0].position));
@@ -42,6 +46,7 @@ void main() {
     owlTessCoord = gIn[i].tessCoord;
     owlFaceNormal = face;
     owlPatch = gIn[i].patchId;
+    owlVertexIds = gIn[i].vertexIds;
     gl_Position = uObjectToClip * vec4(gIn[i].position, 1.0);
     EmitVertex();
   }

@@ -38,7 +38,11 @@ float edgeLevel(vec3 a, vec3 b) {
   return tessLevel(mask, uMaxLevel);
 }
 
+in int owlVertexId[];
+out int tcVertexId[];
+
 void main() {
+  tcVertexId[gl_InvocationID] = owlVertexId[gl_InvocationID];
   tcOut[gl_InvocationID].restPosition = vIn[gl_InvocationID].restPosition;
   tcOut[gl_InvocationID].restNormal = vIn[gl_InvocationID].restNormal;
   tcOut[gl_InvocationID].position = vIn[gl_InvocationID].position;

@@ -36,7 +36,10 @@ out OwlEvaluated {
   vec3 normal;
   vec3 tessCoord;
   flat int patchId;
+  flat ivec3 vertexIds;  // the patch corners' vertex indices
 } teOut;
+
+in int tcVertexId[];
 
 subroutine vec3 OwlTessellation(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2, vec3 b);
 
@@ -75,4 +78,5 @@ void main() {
   teOut.normal = normal;
   teOut.tessCoord = b;
   teOut.patchId = gl_PrimitiveID;
+  teOut.vertexIds = ivec3(tcVertexId[0], tcVertexId[1], tcVertexId[2]);
 }

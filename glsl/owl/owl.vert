@@ -22,9 +22,14 @@ out OwlVertex {
   vec3 position;
   vec3 normal;
 } vOut;
+// The vertex's index, down to the fragment stage (per-vertex data such as the AO is looked up by it;
+// gl_PrimitiveID cannot name the triangle: llvmpipe's, read in the later stages, is not the patch's
+// index in the draw once the owl has thousands of patches).
+flat out int owlVertexId;
 
 void main() {
   int v = gl_VertexID;
+  owlVertexId = v;
   vec3 w = morphWeights(uMorphBlend, uTargetCount);
   int t0 = int(w.x);
   int t1 = int(w.y);

@@ -13,8 +13,10 @@
 
 #include "harness/cli/bake_command.hpp"
 #include "harness/cli/commands.hpp"
+#include "harness/cli/demo_command.hpp"
 #include "harness/cli/ibl_command.hpp"
 #include "harness/cli/mesh_command.hpp"
+#include "harness/cli/render_command.hpp"
 
 namespace cli = criminowl::cli;
 
@@ -78,6 +80,10 @@ int main(int argc, char** argv) {
   auto* bake = cli::add_bake_command(app, bake_args);
   cli::MeshArgs mesh_args;
   auto* mesh = cli::add_mesh_command(app, mesh_args);
+  cli::RenderArgs render_args;
+  auto* render = cli::add_render_command(app, render_args);
+  cli::DemoArgs demo_args;
+  auto* demo = cli::add_demo_command(app, demo_args);
 
   try {
     app.parse(argc, argv);
@@ -93,6 +99,8 @@ int main(int argc, char** argv) {
     if (*ibl) return cli::ibl(ibl_args, std::cout);
     if (*mesh) return cli::mesh(mesh_args, std::cout);
     if (*bake) return cli::bake(bake_args, std::cout);
+    if (*render) return cli::render(render_args, std::cout);
+    if (*demo) return cli::demo(demo_args, std::cout);
     return report("no command given (see criminowl --help)");
   } catch (const std::bad_alloc&) {
     return report("out of memory (fewer --samples or a smaller input will fit)");

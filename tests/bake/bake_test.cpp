@@ -128,6 +128,38 @@ TEST_CASE("bake: slices and compute agree and both match the CPU reference bake"
   }
 }
 
+TEST_CASE("bake: chips biased around an eye match the CPU bake and change only the voxels near it", "[bake][gpu]") {
+  if (!gl_context_or_skip()) return;
+  BakeSettings s = small_settings(BakeFormat::Rgba32f);
+  s.gradient = false;
+  criminowl::EyeFrame eye;
+  eye.centre = {-0.1f, 0.05f, 0.05f};
+  eye.axis = {0, 0, 1};
+  eye.up = {0, 1, 0};
+  eye.radius = 0.3f;
+  s.chips = {{eye}, 0.3f, 0.5f};
+  const auto cpu = ref::bake_wood(s);
+  BakeSettings plain = s;
+  plain.chips = {};
+  const auto unbiased = ref::bake_wood(plain);
+  const auto gpu = read_volume(bake_volume(s, BakeMethod::Compute), 0);
+  double max_albedo = 0;
+  size_t changed = 0, changed_far = 0;
+  for (size_t i = 0; i < cpu.albedo_height.size(); ++i) {
+    for (int k = 0; k < 3; ++k) max_albedo = std::max(max_albedo, std::abs(double(gpu[4 * i + size_t(k)]) - cpu.albedo_height[i][k]));
+    if (cpu.albedo_height[i] != unbiased.albedo_height[i]) {
+      ++changed;
+      const int x = int(i % 20), y = int(i / 20 % 14), z = int(i / (20 * 14));
+      const glm::vec3 p = ref::voxel_position(s, {x, y, z});
+      if (owl_eye_proximity(glm::dvec3(p), s.chips) == 0.0) ++changed_far;
+    }
+  }
+  INFO("max |gpu - cpu| albedo " << max_albedo << "; " << changed << " voxels changed by the bias, " << changed_far << " far from the eye");
+  CHECK(max_albedo <= tol::bake_albedo_vs_cpu(BakeFormat::Rgba32f));
+  CHECK(changed > 0);
+  CHECK(changed_far == 0);
+}
+
 TEST_CASE("bake: the CPU reference is the same with one thread and many", "[bake]") {
   BakeSettings s = small_settings(BakeFormat::Rgba32f);
   s.resolution = {6, 5, 7};

@@ -1,0 +1,28 @@
+// `criminowl demo`: the interactive owl window (harness/demo/demo.hpp). The scene options are
+// `criminowl render`'s (SceneArgs, harness/cli/render_command.hpp), except that --frames here is
+// the number of window frames to draw: the procedural owl keeps its 200 targets.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+#include "harness/cli/render_command.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace criminowl::cli {
+
+struct DemoArgs {
+  SceneArgs scene;
+  int width = 1280, height = 720;
+  int frames = 0;          // 0: until the window closes
+  std::string screenshot;  // PNG of the last of --frames
+  bool no_ui = false;
+};
+
+CLI::App* add_demo_command(CLI::App& app, DemoArgs& args);
+int demo(const DemoArgs& args, std::ostream& out);
+
+}  // namespace criminowl::cli

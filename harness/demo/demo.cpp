@@ -1,0 +1,332 @@
+#include "harness/demo/demo.hpp"
+
+#include <epoxy/gl.h>
+// epoxy first: GLFW must not include a GL header of its own.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <ostream>
+#include <utility>
+#include <vector>
+
+#include "harness/demo/demo_panel.hpp"
+#include "harness/gl_context.hpp"
+#include "harness/gl_context_glfw.hpp"
+#include "harness/image_io.hpp"
+#include "harness/shader.hpp"
+
+namespace criminowl::harness {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// GLFW on Linux needs an X11 (or Wayland) display; without one glfwInit's own message is cryptic.
+bool has_display() {
+#if defined(__linux__)
+  const char* x11 = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  return (x11 && *x11) || (wayland && *wayland);
+#else
+  return true;
+#endif
+}
+
+std::vector<std::string> find_hdris(const std::string& data_dir) {
+  std::vector<std::string> found;
+  if (data_dir.empty()) return found;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(fs::path(data_dir) / "hdri", ec)) {
+    const auto ext = entry.path().extension().string();
+    if (entry.is_regular_file(ec) && (ext == ".exr" || ext == ".hdr")) found.push_back(entry.path().string());
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+// The window content of the back buffer (what the owl drew, before the panel), as PNG.
+void save_screenshot(const std::string& path, int width, int height) {
+  std::vector<unsigned char> rgb(size_t(width) * size_t(height) * 3);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  // GL's rows are bottom up, an image's top down.
+  std::vector<float> image(rgb.size());
+  const size_t row = size_t(width) * 3;
+  for (size_t y = 0; y < size_t(height); ++y)
+    for (size_t i = 0; i < row; ++i) image[y * row + i] = float(rgb[(size_t(height) - 1 - y) * row + i]) / 255.0f;
+  write_png(path, width, height, 3, image.data());
+}
+
+// Mouse and keys between two frames; GLFW calls back through the window's user pointer.
+struct Input {
+  double scroll = 0;
+  bool toggle_play = false, toggle_panel = false;
+  bool ui = false;
+  bool dragging = false;
+  double last_x = 0, last_y = 0;
+};
+
+bool ui_wants_mouse(const Input& input) { return input.ui && ImGui::GetIO().WantCaptureMouse; }
+bool ui_wants_keyboard(const Input& input) { return input.ui && ImGui::GetIO().WantCaptureKeyboard; }
+
+void install_callbacks(GLFWwindow* window, Input& input) {
+  glfwSetWindowUserPointer(window, &input);
+  glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) {
+    auto& in = *static_cast<Input*>(glfwGetWindowUserPointer(w));
+    if (!ui_wants_mouse(in)) in.scroll += dy;
+  });
+  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
+    auto& in = *static_cast<Input*>(glfwGetWindowUserPointer(w));
+    if (action != GLFW_PRESS || ui_wants_keyboard(in)) return;
+    if (key == GLFW_KEY_SPACE) in.toggle_play = true;
+    if (key == GLFW_KEY_TAB) in.toggle_panel = true;
+    if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(w, GLFW_TRUE);
+  });
+}
+
+// Left drag orbits (degrees per pixel), the wheel scales the distance.
+void apply_mouse(GLFWwindow* window, Input& input, CameraParams& camera) {
+  constexpr double kDegreesPerPixel = 0.4;
+  double x = 0, y = 0;
+  glfwGetCursorPos(window, &x, &y);
+  const bool down = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+  if (!down) input.dragging = false;
+  if (down && !input.dragging && !ui_wants_mouse(input)) {
+    input.dragging = true;
+    input.last_x = x;
+    input.last_y = y;
+  }
+  if (input.dragging) {
+    camera.azimuth = float(std::remainder(camera.azimuth - (x - input.last_x) * kDegreesPerPixel, 360.0));
+    camera.elevation = std::clamp(float(camera.elevation + (y - input.last_y) * kDegreesPerPixel), -89.0f, 89.0f);
+    input.last_x = x;
+    input.last_y = y;
+  }
+  if (input.scroll != 0) {
+    camera.distance = std::clamp(float(camera.distance * std::pow(0.9, input.scroll)), 0.2f, 5.0f);
+    input.scroll = 0;
+  }
+}
+
+// Dear ImGui's context and its GLFW and OpenGL3 backends, shut down in reverse order.
+class ImGuiSession {
+ public:
+  explicit ImGuiSession(GLFWwindow* window) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working directory
+    ImGui::StyleColorsDark();
+    // true: ImGui installs its callbacks and chains the ones set before (install_callbacks).
+    glfw_ = ImGui_ImplGlfw_InitForOpenGL(window, true);
+    gl_ = glfw_ && ImGui_ImplOpenGL3_Init("#version 330 core");
+    if (!gl_) {
+      shutdown();
+      throw DemoError("Dear ImGui: the GLFW or OpenGL3 backend did not initialise");
+    }
+  }
+  ~ImGuiSession() { shutdown(); }
+  ImGuiSession(const ImGuiSession&) = delete;
+  ImGuiSession& operator=(const ImGuiSession&) = delete;
+
+ private:
+  void shutdown() {
+    if (gl_) ImGui_ImplOpenGL3_Shutdown();
+    if (glfw_) ImGui_ImplGlfw_Shutdown();
+    if (ImGui::GetCurrentContext()) ImGui::DestroyContext();
+    gl_ = glfw_ = false;
+  }
+  bool glfw_ = false, gl_ = false;
+};
+
+// GL_TIME_ELAPSED around the draw, read one frame later so that it never stalls.
+class GpuTimer {
+ public:
+  GpuTimer() { glGenQueries(1, &query_); }
+  ~GpuTimer() { glDeleteQueries(1, &query_); }
+  GpuTimer(const GpuTimer&) = delete;
+  GpuTimer& operator=(const GpuTimer&) = delete;
+  void begin() { glBeginQuery(GL_TIME_ELAPSED, query_); }
+  void end() {
+    glEndQuery(GL_TIME_ELAPSED);
+    pending_ = true;
+  }
+  // Milliseconds of the last finished query, or `previous` while it is not available.
+  double read(double previous) {
+    if (!pending_) return previous;
+    GLint available = 0;
+    glGetQueryObjectiv(query_, GL_QUERY_RESULT_AVAILABLE, &available);
+    if (!available) return previous;
+    GLuint64 ns = 0;
+    glGetQueryObjectui64v(query_, GL_QUERY_RESULT, &ns);
+    pending_ = false;
+    return double(ns) * 1e-6;
+  }
+  bool pending() const { return pending_; }
+
+ private:
+  GLuint query_ = 0;
+  bool pending_ = false;
+};
+
+}  // namespace
+
+std::string demo_data_dir() {
+  std::vector<fs::path> candidates;
+  if (const char* env = std::getenv("CRIMINOWL_DATA_DIR"); env && *env) candidates.emplace_back(env);
+  // glsl/ is in the checkout; the shared data sits beside the checkout.
+  candidates.push_back(default_glsl_directory().parent_path().parent_path() / "shared" / "data");
+  candidates.emplace_back("/work/shared/data");
+  std::error_code ec;
+  for (const auto& dir : candidates)
+    if (fs::is_directory(dir / "hdri", ec)) return fs::weakly_canonical(dir, ec).string();
+  return {};
+}
+
+int run_demo(DemoOptions options, std::ostream& log) {
+  if (!options.screenshot.empty() && options.frames <= 0) throw DemoError("--screenshot needs --frames N");
+  if (!has_display()) throw DemoError("demo: no display (set DISPLAY or run under xvfb-run)");
+  std::unique_ptr<GlContext> context;
+  try {
+    context = create_window_context(options.width, options.height, "criminowl demo");
+  } catch (const ContextError& e) {
+    throw DemoError(std::string("demo: no window: ") + e.what() + " (set DISPLAY or run under xvfb-run)");
+  }
+  GLFWwindow* window = glfw_window(*context);
+  glfwSwapInterval(options.frames > 0 ? 0 : 1);
+  log << "demo: " << context->describe() << '\n';
+
+  const ShaderLibrary library;
+  OwlRenderer owl(library);
+  owl.set_mesh(std::move(options.mesh));
+
+  DemoState state;
+  state.params = options.params;
+  state.options = state.prepared = options.render;
+  state.targets = std::max<size_t>(owl.mesh().target_count(), 1);
+  state.frame = std::clamp(options.frame, 0.0f, float(state.targets - 1));
+  state.playing = options.play && options.frames <= 0;  // --frames: deterministic, paused
+  state.show_panel = options.ui;
+  state.params_path = options.params_path;
+  state.hdris = find_hdris(demo_data_dir());
+  select_environment(state, options.render.env);
+
+  const auto progress = [&log](const std::string& line) { log << "demo: " << line << '\n' << std::flush; };
+  // The first prepare's errors (a bad --env) end the demo; later ones go back to what worked.
+  owl.prepare(state.options, state.params, progress);
+  state.scene = owl.describe_scene();
+  state.needs_prepare = false;
+  log << "demo: " << state.scene << '\n' << std::flush;
+  const auto prepare = [&] {
+    state.needs_prepare = false;
+    try {
+      owl.prepare(state.options, state.params, progress);
+      state.prepared = state.options;
+    } catch (const std::exception& e) {
+      state.message = e.what();
+      state.options = state.prepared;
+      select_environment(state, state.prepared.env);
+      owl.prepare(state.options, state.params, progress);
+    }
+    state.scene = owl.describe_scene();
+  };
+
+  Input input;
+  input.ui = options.ui;
+  install_callbacks(window, input);  // before ImGui, which chains them
+  std::unique_ptr<ImGuiSession> imgui;
+  if (options.ui) imgui = std::make_unique<ImGuiSession>(window);
+  GpuTimer gpu;
+
+  double animation_time = state.frame / kOwlFramesPerSecond;
+  auto last = Clock::now();
+  int drawn = 0;
+  double first_ms = 0, rest_ms = 0;  // the first frame compiles and warms up: reported apart
+  while (!glfwWindowShouldClose(window)) {
+    glfwPollEvents();
+    const auto now = Clock::now();
+    const double dt = std::chrono::duration<double>(now - last).count();
+    last = now;
+    if (drawn > 0) state.times.frame = drawn == 1 ? dt * 1e3 : 0.9 * state.times.frame + 0.1 * dt * 1e3;
+    state.times.gpu = gpu.read(state.times.gpu);
+
+    if (options.ui) {
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      if (state.show_panel) draw_panel(state);
+    }
+    apply_mouse(window, input, state.params.camera);
+    if (std::exchange(input.toggle_play, false)) state.playing = !state.playing;
+    if (std::exchange(input.toggle_panel, false)) state.show_panel = !state.show_panel && options.ui;
+
+    if (state.playing) {
+      animation_time += dt * double(state.speed);
+      state.frame = frame_at_time(animation_time, state.targets);
+    } else {
+      animation_time = state.frame / kOwlFramesPerSecond;
+    }
+    // A slider being dragged would re-bake on every frame: wait for its release.
+    const bool dragging = options.ui && ImGui::IsAnyItemActive();
+    if (state.needs_prepare && !dragging) prepare();
+
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(window, &width, &height);
+    const bool final_frame = options.frames > 0 && drawn + 1 >= options.frames;
+    if (width > 0 && height > 0) {
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      glViewport(0, 0, width, height);
+      glDisable(GL_FRAMEBUFFER_SRGB);  // draw() encodes sRGB itself
+      glClearColor(0, 0, 0, 1);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      const bool time_gpu = !gpu.pending();
+      if (time_gpu) gpu.begin();
+      const auto start = Clock::now();
+      owl.draw(state.params, state.frame, width, height, true);
+      state.times.submit = ms_since(start);
+      if (time_gpu) gpu.end();
+      state.times.finish = owl.times().draw * 1e3;
+      if (final_frame && !options.screenshot.empty()) {
+        if (width != options.width || height != options.height)
+          log << "demo: warning: the window's framebuffer is " << width << " x " << height << ", not the requested "
+              << options.width << " x " << options.height << '\n';
+        save_screenshot(options.screenshot, width, height);
+        log << "demo: wrote " << options.screenshot << " (" << width << " x " << height << ", frame " << state.frame
+            << ")\n";
+      }
+    }
+    if (options.ui) {
+      ImGui::Render();
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    }
+    glfwSwapBuffers(window);
+    (drawn == 0 ? first_ms : rest_ms) += ms_since(now);
+    ++drawn;
+    if (final_frame) break;
+  }
+  if (!options.screenshot.empty() && drawn < options.frames)
+    throw DemoError("demo: the window was closed after " + std::to_string(drawn) + " of " +
+                    std::to_string(options.frames) + " frames: no screenshot written");
+  log << "demo: " << drawn << " frames: the first " << first_ms << " ms";
+  if (drawn > 1) log << ", then " << rest_ms / double(drawn - 1) << " ms per frame";
+  log << '\n';
+  return 0;
+}
+
+}  // namespace criminowl::harness
