@@ -64,6 +64,32 @@ TEST_CASE("render: the owl covers a plausible fraction of the frame and every te
   CHECK(covered < 0.44);
 }
 
+TEST_CASE("render: the camera frames the owl whatever the mesh's size and place", "[render][gpu]") {
+  RenderFixture* f = render_fixture();
+  if (!f) return;
+  const harness::MorphMesh original = f->owl.mesh();
+  auto options = small_options();
+  options.ao = false;  // the AO is baked per mesh; the framing is under test
+  f->owl.prepare(options, {});
+  const double reference = coverage(f->owl.render({}, 0.0f, 120, 68, 1));
+  harness::MorphMesh moved = original;
+  for (auto& target : moved.positions)
+    for (auto& p : target) p = p * 250.0f + glm::vec3(1000.0f, -40.0f, 7.0f);
+  for (auto& eye : moved.eyes) {
+    eye.centre = eye.centre * 250.0f + glm::vec3(1000.0f, -40.0f, 7.0f);
+    eye.radius *= 250.0f;
+  }
+  f->owl.set_mesh(moved);
+  f->owl.prepare(options, {});
+  harness::RenderParams params;
+  params.eyes.depth *= 250.0f;  // the carving scales with the owl
+  const double scaled = coverage(f->owl.render(params, 0.0f, 120, 68, 1));
+  f->owl.set_mesh(original);
+  // The same picture up to float rounding of the larger coordinates: a few silhouette pixels.
+  INFO("coverage " << reference << " at unit height, " << scaled << " at 250 units, moved");
+  CHECK(std::abs(scaled - reference) <= 0.01 * reference);
+}
+
 TEST_CASE("render: back-face culling hides nothing that is visible", "[render][gpu]") {
   RenderFixture* f = render_fixture();
   if (!f) return;
