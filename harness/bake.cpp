@@ -281,13 +281,23 @@ std::vector<unsigned char> BrickPlan::indirection_table() const {
 
 BrickPlan plan_bricks(const BakeSettings& s, const std::vector<glm::vec3>& positions,
                       const std::vector<glm::uvec3>& triangles, float radius) {
-  if (!(radius >= 0) || !std::isfinite(radius)) throw BakeError("brick radius must be finite and >= 0");
+  return plan_bricks(s, positions, triangles, std::vector<float>(triangles.size(), radius));
+}
+
+BrickPlan plan_bricks(const BakeSettings& s, const std::vector<glm::vec3>& positions,
+                      const std::vector<glm::uvec3>& triangles, const std::vector<float>& radii) {
+  if (radii.size() != triangles.size())
+    throw BakeError("brick radii: " + std::to_string(radii.size()) + " for " + std::to_string(triangles.size()) + " triangles");
+  for (const float radius : radii)
+    if (!(radius >= 0) || !std::isfinite(radius)) throw BakeError("brick radius must be finite and >= 0");
   BrickPlan plan;
   plan.bricks = (s.resolution + kBakeBrick - 1) / kBakeBrick;
   plan.brick_slot.assign(plan.total_bricks(), -1);
   std::vector<char> needed(plan.total_bricks(), 0);
   const glm::vec3 to_voxels = glm::vec3(s.resolution) / s.bounds.extent();
-  for (const auto& t : triangles) {
+  for (size_t k = 0; k < triangles.size(); ++k) {
+    const glm::uvec3 t = triangles[k];
+    const float radius = radii[k];
     if (t.x >= positions.size() || t.y >= positions.size() || t.z >= positions.size())
       throw BakeError("a triangle indexes vertex " + std::to_string(std::max({t.x, t.y, t.z})) + " of " +
                       std::to_string(positions.size()));

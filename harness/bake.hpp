@@ -83,6 +83,9 @@ struct BrickPlan {
 // grown box's corners: no brick the surface touches is missed).
 BrickPlan plan_bricks(const BakeSettings& settings, const std::vector<glm::vec3>& positions,
                       const std::vector<glm::uvec3>& triangles, float radius);
+// The same with a radius per triangle (a renderer that displaces only some triangles).
+BrickPlan plan_bricks(const BakeSettings& settings, const std::vector<glm::vec3>& positions,
+                      const std::vector<glm::uvec3>& triangles, const std::vector<float>& radii);
 
 // The baked textures, GL_LINEAR filtered, clamped to the edge; texture 1 is unused when
 // settings.gradient is false. Dense: the textures are the volume. Sparse: they are the brick

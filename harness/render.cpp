@@ -354,10 +354,19 @@ void OwlRenderer::prepare(const RenderOptions& options, const RenderParams& para
       s.bake.reset();
       std::optional<BrickPlan> plan;
       if (options.sparse) {
-        // Bricks within the eyes' carving depth (plus the Phong bulge, bounded by a voxel) of the
-        // rest-pose triangles: every rest position the fragment stage can look up.
-        const float voxel = std::max({settings.bounds.extent().x, settings.bounds.extent().y, settings.bounds.extent().z}) / float(options.bake_res);
-        plan = plan_bricks(settings, s.mesh.positions.front(), s.mesh.triangles, std::max(1.5f * params.eyes.depth, voxel));
+        // Every rest position the fragment stage can look up: the rest-pose triangles themselves,
+        // and within the carving's depth of the triangles the eye mask subdivides (only they are
+        // tessellated and displaced: at most `depth` along the normal, 5% for the rounding; the eye
+        // discs are flat, so Phong adds no bulge there). Trilinear neighbours are in the apron.
+        TessSettings t;
+        t.eyes.assign(s.mesh.eyes.begin(), s.mesh.eyes.begin() + long(std::min<size_t>(s.mesh.eyes.size(), kOwlMaxEyes)));
+        t.max_level = params.max_level;
+        std::vector<float> radii(s.mesh.triangles.size(), 0.0f);
+        for (size_t k = 0; k < radii.size(); ++k) {
+          const glm::vec4 levels = cpu_patch_levels<float>(s.mesh, k, t);
+          if (std::max({levels.x, levels.y, levels.z, levels.w}) > 1.0f) radii[k] = 1.05f * std::abs(params.eyes.depth);
+        }
+        plan = plan_bricks(settings, s.mesh.positions.front(), s.mesh.triangles, radii);
       }
       say("bake: " + std::to_string(options.bake_res) + "^3 " + format_name(options.bake_format) +
           (options.sparse ? " sparse" : " dense"));
