@@ -293,6 +293,7 @@ IblMaps run_ibl(GlContext& ctx, const ShaderLibrary& library, int width, int hei
         glProgramUniform1i(p, prefilter.uniform("uEnvironment"), 0);
         glProgramUniform1f(p, prefilter.uniform("uEnvironmentSize"), float(face));
         glProgramUniform1f(p, prefilter.uniform("uLodSamples"), float(params.prefilter_samples));
+        glProgramUniform1i(p, prefilter.uniform("uFiltered"), params.filtered ? 1 : 0);
         for (int m = 0; m < mips; ++m) {
           const float roughness = params.mip_roughness(m);
           // Roughness 0: the lobe (alpha floored at 0.002025) is narrower than a texel, one sample

@@ -33,6 +33,9 @@ struct IblParams {
   int lut_samples = 32768;          // GGX samples per LUT texel (Karis's estimator converges slowly at
                                     // grazing NoV: 32768 keep a 128 x 128 LUT's first column, NoV =
                                     // 1/256, within 1.5e-3 of the integral; 16384 leave 2.1e-3)
+  bool filtered = true;             // prefilter by filtered importance sampling (each sample reads the
+                                    // mip its pdf picks, Krivanek & Colbert 2008); false: plain
+                                    // importance sampling of level 0 (the benchmark's baseline)
 
   // Throws std::invalid_argument naming the field, its value and the allowed range. max_cube and
   // max_texture are the context's GL_MAX_CUBE_MAP_TEXTURE_SIZE and GL_MAX_TEXTURE_SIZE.

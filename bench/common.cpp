@@ -1,0 +1,134 @@
+// criminowl-bench: timing, formatting and tables shared by the sections.
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+
+#include "bench/bench.hpp"
+#include "harness/owl_mesh.hpp"
+
+namespace criminowl::bench {
+
+void Table::add(std::vector<std::string> row) {
+  if (row.size() != columns.size())
+    throw std::logic_error("table " + name + ": a row of " + std::to_string(row.size()) + " fields for " +
+                           std::to_string(columns.size()) + " columns");
+  rows.push_back(std::move(row));
+}
+
+Timing summarize(std::vector<double> seconds, std::string clock) {
+  Timing t;
+  t.clock = std::move(clock);
+  t.runs = int(seconds.size());
+  if (seconds.empty()) return t;
+  std::sort(seconds.begin(), seconds.end());
+  const size_t n = seconds.size();
+  t.median = n % 2 ? seconds[n / 2] : 0.5 * (seconds[n / 2 - 1] + seconds[n / 2]);
+  t.min = seconds.front();
+  t.max = seconds.back();
+  return t;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+GpuTimes time_gpu(const std::function<void()>& work, int warmup, int repeats) {
+  for (int i = 0; i < warmup; ++i) work();
+  glFinish();
+  GLuint query = 0;
+  glGenQueries(1, &query);
+  std::vector<double> wall, gpu;
+  bool valid = true;
+  for (int i = 0; i < std::max(1, repeats); ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    glBeginQuery(GL_TIME_ELAPSED, query);
+    work();
+    glEndQuery(GL_TIME_ELAPSED);
+    glFinish();
+    wall.push_back(seconds_since(start));
+    GLuint64 ns = 0;
+    glGetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
+    if (ns < 1000) valid = false;
+    gpu.push_back(double(ns) * 1e-9);
+  }
+  glDeleteQueries(1, &query);
+  GpuTimes t;
+  t.query = summarize(gpu, "timer-query");
+  t.wall = summarize(wall, "glfinish-wall");
+  t.query_valid = valid;
+  return t;
+}
+
+Timing time_wall(const std::function<void()>& work, int warmup, int repeats) {
+  for (int i = 0; i < warmup; ++i) work();
+  std::vector<double> wall;
+  for (int i = 0; i < std::max(1, repeats); ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    work();
+    wall.push_back(seconds_since(start));
+  }
+  return summarize(wall, "wall");
+}
+
+void progress(const std::string& section, const std::string& text) {
+  std::cerr << "bench: " << section << ": " << text << std::endl;
+}
+
+std::string num(double v, int significant) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*g", significant, v);
+  return buf;
+}
+
+std::string fixed(double v, int digits) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+Table headline_table(const std::map<std::string, double>& figures) {
+  Table t;
+  t.name = "headline";
+  t.title = "Headline comparisons";
+  t.note = "From the tables above. Prefilter: the worst mip's mean relative error and the pass's time. Memory: the "
+           "rgba16f bake's GPU memory, sparse (8^3 bricks the surface touches, with aprons, and the indirection) "
+           "against dense; ratio = b / a.";
+  t.columns = {"measure", "a", "a_value", "b", "b_value", "ratio"};
+  const auto find = [&](const std::string& key, double& v) {
+    const auto it = figures.find(key);
+    if (it == figures.end()) return false;
+    v = it->second;
+    return true;
+  };
+  double fe = 0, ft = 0, pe = 0, pt = 0;
+  if (find("ibl:prefilter:filtered:64:mean_rel", fe) && find("ibl:prefilter:plain:1024:mean_rel", pe) &&
+      find("ibl:prefilter:filtered:64:ms", ft) && find("ibl:prefilter:plain:1024:ms", pt)) {
+    t.add({"prefilter mean rel error", "filtered IS, 64 samples", num(fe, 3), "plain IS, 1024 samples", num(pe, 3),
+           num(pe / fe, 3)});
+    t.add({"prefilter ms", "filtered IS, 64 samples", num(ft, 4), "plain IS, 1024 samples", num(pt, 4), num(pt / ft, 3)});
+  }
+  for (int res : {32, 64, 128, 256}) {
+    double dense = 0, sparse = 0;
+    const std::string key = "bake:" + std::to_string(res) + ":rgba16f:";
+    if (find(key + "dense:mib", dense) && find(key + "sparse:mib", sparse))
+      t.add({"bake MiB at " + std::to_string(res) + "^3 rgba16f", "dense", fixed(dense, 2), "sparse", fixed(sparse, 2),
+             num(sparse / dense, 3)});
+  }
+  return t;
+}
+
+const harness::MorphMesh& owl_rest_mesh(bool quick) {
+  static const harness::MorphMesh mesh = [quick] {
+    harness::OwlOptions options;
+    options.frames = 1;
+    if (quick) options.triangles = 6000;
+    return harness::generate_owl(options);
+  }();
+  return mesh;
+}
+
+std::string mib(double bytes) { return fixed(bytes / (1024.0 * 1024.0), 2); }
+
+}  // namespace criminowl::bench

@@ -1,0 +1,196 @@
+// criminowl-bench datasheet: every registered function's GPU cost per evaluation next to its error
+// against cpu64, the same registry and comparison `criminowl check` uses.
+//
+// Cost: the generated compute wrapper (harness/codegen.hpp) dispatched over N seeded random
+// inputs already in an SSBO, the dispatch alone timed (no upload, no read-back). The overhead,
+// the same dispatch of a kernel that reads the same input words and writes the same output words
+// without calling the function, is timed the same way and subtracted: what is left is the
+// function's own arithmetic, in ns per evaluation.
+#include <epoxy/gl.h>
+
+#include <cstring>
+
+#include "bench/bench.hpp"
+#include "harness/codegen.hpp"
+#include "harness/engine.hpp"
+#include "harness/gl_context.hpp"
+#include "harness/shader.hpp"
+
+namespace criminowl::bench {
+
+namespace h = criminowl::harness;
+
+namespace {
+
+// Same bindings, uniforms and memory traffic as compute_wrapper, no function call.
+std::string trivial_kernel(const h::FunctionSpec& spec) {
+  const int in_n = spec.input_components(), out_n = spec.output_components();
+  std::string s = "#version 450 core\n// criminowl-bench: the dispatch overhead of \"" + spec.name + "\"'s wrapper.\n" +
+                  "layout(local_size_x = " + std::to_string(h::kComputeGroupSize) + ") in;\n" +
+                  "layout(std430, binding = 0) readonly buffer Inputs { uint words[]; } inputs;\n"
+                  "layout(std430, binding = 1) writeonly buffer Outputs { uint words[]; } outputs;\n"
+                  "uniform uint uFirst;\nuniform uint uCount;\nvoid main() {\n"
+                  "  uint i = gl_GlobalInvocationID.x;\n  if (i >= uCount) return;\n"
+                  "  uint at = (uFirst + i) * " + std::to_string(in_n) + "u;\n  uint x = 0u;\n";
+  for (int k = 0; k < in_n; ++k) s += "  x ^= inputs.words[at + " + std::to_string(k) + "u];\n";
+  s += "  uint to = (uFirst + i) * " + std::to_string(out_n) + "u;\n";
+  for (int c = 0; c < out_n; ++c) s += "  outputs.words[to + " + std::to_string(c) + "u] = x;\n";
+  return s + "}\n";
+}
+
+h::Program compute_program(const h::ShaderLibrary& library, const std::string& text, const std::string& what) {
+  const h::ShaderSource src = library.expand(text, "<" + what + ">");
+  return h::Program(h::link_program({h::compile_shader(GL_COMPUTE_SHADER, src, what)}, what));
+}
+
+uint32_t to_word(double v, h::ScalarKind kind) {
+  uint32_t word;
+  if (kind == h::ScalarKind::Float) {
+    const float f = float(v);
+    std::memcpy(&word, &f, sizeof word);
+  } else {
+    const int32_t i = int32_t(v);
+    std::memcpy(&word, &i, sizeof word);
+  }
+  return word;
+}
+
+struct Buffers {
+  GLuint ids[2] = {0, 0};
+  Buffers() { glCreateBuffers(2, ids); }
+  ~Buffers() { glDeleteBuffers(2, ids); }
+};
+
+std::string topic_of(const h::FunctionSpec& spec) {
+  // "criminowl/<topic>/<name>.glsl"
+  const auto a = spec.glsl_include.find('/'), b = spec.glsl_include.find('/', a + 1);
+  return a == std::string::npos || b == std::string::npos ? "user" : spec.glsl_include.substr(a + 1, b - a - 1);
+}
+
+}  // namespace
+
+std::vector<Table> datasheet_section(Context& context) {
+  const size_t samples = context.options.quick ? size_t(1) << 16 : size_t(1) << 20;
+  const int repeats = context.options.repeats;
+  Table t;
+  t.name = "datasheet";
+  t.title = "Datasheet: GPU cost per evaluation and error against cpu64, every registered function";
+  t.note = "ns/eval: the compute wrapper dispatched over " + std::to_string(samples) +
+           " seeded random inputs already on the GPU, dispatch only, median of " + std::to_string(repeats) +
+           " after a warm-up, minus the same dispatch of a kernel that moves the same words without calling the "
+           "function (overhead column). noise_ns: the overhead's own spread (max - min) per evaluation; resolved = no where "
+           "ns_per_eval is below it (the function costs less than the run-to-run variation of moving its words: read "
+           "it as an upper bound). Error: `criminowl check` on "
+           "the gl backend (the same random inputs plus the grid; extremes count for finiteness only), against cpu64 "
+           "on the exact float inputs.";
+  t.columns = {"function", "topic", "samples", "ns_per_eval", "ns_min", "ns_max", "gross_ns", "overhead_ns", "noise_ns",
+               "resolved", "clock",
+               "max_ulp", "mean_ulp", "max_abs", "tolerance", "pass"};
+
+  h::GpuRunner gpu(context.gl, context.library);
+  const auto specs = h::library_registry().all();
+  size_t done = 0;
+  for (const h::FunctionSpec* spec : specs) {
+    context.gl.make_current();
+    const h::Program fn = compute_program(context.library, h::compute_wrapper(*spec), spec->name + " (datasheet)");
+    const h::Program trivial = compute_program(context.library, trivial_kernel(*spec), spec->name + " (overhead)");
+
+    h::InputOptions input_options;
+    input_options.random = samples;
+    input_options.grid = 0;
+    input_options.extremes = false;
+    const h::InputSet inputs = h::make_inputs(*spec, input_options);
+    const int in_n = spec->input_components(), out_n = spec->output_components();
+    const auto kinds = spec->input_kinds();
+    std::vector<uint32_t> words(inputs.size() * size_t(in_n));
+    for (size_t i = 0; i < inputs.size(); ++i)
+      for (int k = 0; k < in_n; ++k) words[i * size_t(in_n) + size_t(k)] = to_word(inputs.sample(i)[k], kinds[size_t(k)]);
+
+    Buffers buffers;
+    glNamedBufferData(buffers.ids[0], GLsizeiptr(words.size() * 4), words.data(), GL_STATIC_DRAW);
+    glNamedBufferData(buffers.ids[1], GLsizeiptr(inputs.size() * size_t(out_n) * 4), nullptr, GL_DYNAMIC_COPY);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, buffers.ids[0]);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, buffers.ids[1]);
+    const GLuint groups = GLuint((inputs.size() + h::kComputeGroupSize - 1) / h::kComputeGroupSize);
+    const auto dispatch = [&](const h::Program& p) {
+      return [&p, groups, count = GLuint(inputs.size())] {
+        glUseProgram(p.id());
+        glUniform1ui(p.uniform("uFirst"), 0u);
+        glUniform1ui(p.uniform("uCount"), count);
+        glDispatchCompute(groups, 1, 1);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+      };
+    };
+    // Both with the same clock: the query where it reads the work, else the wall clock.
+    const GpuTimes gross_times = time_gpu(dispatch(fn), 1, repeats);
+    const GpuTimes overhead_times = time_gpu(dispatch(trivial), 1, repeats);
+    const bool query = gross_times.query_valid && overhead_times.query_valid;
+    const Timing& gross = query ? gross_times.query : gross_times.wall;
+    const Timing& overhead = query ? overhead_times.query : overhead_times.wall;
+    glUseProgram(0);
+    const double per = 1e9 / double(inputs.size());
+
+    h::CheckOptions check_options;
+    check_options.inputs.random = samples;
+    check_options.backends = {h::Backend::Gl};
+    const auto rows = h::check({spec}, check_options, &gpu);
+    const h::ErrorStats& e = rows.front().stats;
+
+    const double net = (gross.median - overhead.median) * per;
+    // What the subtraction can resolve: the spread of the overhead's own repetitions.
+    const double noise = (overhead.max - overhead.min) * per;
+    context.figures["ns:" + spec->name] = net;
+    context.figures["noise:" + spec->name] = noise;
+    context.figures["ulp:" + spec->name] = e.max_ulp;
+    context.figures["abs:" + spec->name] = e.max_abs;
+    t.add({spec->name, topic_of(*spec), std::to_string(inputs.size()), num(net, 3),
+           num((gross.min - overhead.median) * per, 3), num((gross.max - overhead.median) * per, 3),
+           num(gross.median * per, 3), num(overhead.median * per, 3), num(noise, 3), net > noise ? "yes" : "no",
+           gross.clock, num(e.max_ulp, 3),
+           num(e.mean_ulp, 3), num(e.max_abs, 3), rows.front().tolerance, e.pass ? "pass" : "FAIL"});
+    ++done;
+    progress("datasheet", std::to_string(done) + "/" + std::to_string(specs.size()) + " " + spec->name + ": " +
+                              num(net, 3) + " ns/eval, max ulp " + num(e.max_ulp, 3));
+  }
+  return {t};
+}
+
+Table pairs_table(const std::map<std::string, double>& figures) {
+  Table t;
+  t.name = "pairs";
+  t.title = "Fast and accurate variants side by side";
+  t.note = "The same figures as the datasheet (ns per evaluation on the GPU, max ULP / max abs against cpu64), fast "
+           "variant first. G_Smith is the Schlick-GGX product matched to Smith (Karis 2013); V_SmithGGXCorrelated the "
+           "height-correlated Smith visibility (Heitz 2014), which includes 1/(4 NoL NoV); F_Dielectric the exact "
+           "unpolarised Fresnel. The SH9 row compares the whole irradiance passes of the ibl section (ms per cube, max "
+           "relative error against the double reference).";
+  t.columns = {"fast", "fast_cost", "fast_error", "accurate", "accurate_cost", "accurate_error", "cost_unit",
+               "error_unit", "cost_ratio"};
+  const auto get = [&](const std::string& key, double& v) {
+    const auto it = figures.find(key);
+    if (it == figures.end()) return false;
+    v = it->second;
+    return true;
+  };
+  // A cost below the overhead's spread is shown as "< noise" and gets no ratio.
+  const auto brdf = [&](const std::string& fast, const std::string& accurate) {
+    double fc = 0, fe = 0, ac = 0, ae = 0, fn = 0, an = 0;
+    if (!get("ns:" + fast, fc) || !get("ulp:" + fast, fe) || !get("ns:" + accurate, ac) || !get("ulp:" + accurate, ae) ||
+        !get("noise:" + fast, fn) || !get("noise:" + accurate, an))
+      return;
+    const bool resolved = fc > fn && ac > an;
+    const auto cost = [](double c, double n) { return c > n ? num(c, 3) : "< " + num(n, 2) + " (noise)"; };
+    t.add({fast, cost(fc, fn), num(fe, 3), accurate, cost(ac, an), num(ae, 3), "ns/eval", "max ulp",
+           resolved ? num(ac / fc, 3) : "-"});
+  };
+  brdf("G_SchlickGGX", "V_SmithGGXCorrelated");
+  brdf("G_Smith", "V_SmithGGXCorrelated");
+  brdf("F_Schlick", "F_Dielectric");
+  double sc = 0, se = 0, ic = 0, ie = 0;
+  if (get("ibl:sh9_ms", sc) && get("ibl:sh9_error", se) && get("ibl:irradiance_ms", ic) && get("ibl:irradiance_error", ie))
+    t.add({"SH9 irradiance", num(sc, 3), num(se, 3), "convolved irradiance", num(ic, 3), num(ie, 3), "ms per cube",
+           "max rel", sc > 0 ? num(ic / sc, 3) : "-"});
+  return t;
+}
+
+}  // namespace criminowl::bench
