@@ -22,10 +22,7 @@ glm::dvec4 albedo_height_texel(const WoodParams& wood, glm::vec3 p, const harnes
 }
 
 glm::dvec4 gradient_texel(const WoodParams& wood, glm::vec3 p, glm::vec3 step, const harness::ChipEyeBias& chips) {
-  const auto h = [&](glm::vec3 q) { return harness::owl_wood(glm::dvec3(q), wood, chips).w; };
-  const glm::vec3 dx(step.x, 0, 0), dy(0, step.y, 0), dz(0, 0, step.z);
-  const glm::dvec3 g = glm::dvec3(h(p + dx) - h(p - dx), h(p + dy) - h(p - dy), h(p + dz) - h(p - dz)) /
-                       (2.0 * glm::dvec3(step));
+  const glm::dvec3 g = harness::owl_wood_gradient<double>(p, step, wood, chips);
   const double magnitude = glm::length(g);
   const glm::dvec3 direction = magnitude > 0 ? g / magnitude : glm::dvec3(0);
   return {0.5 + 0.5 * direction.x, 0.5 + 0.5 * direction.y, 0.5 + 0.5 * direction.z,

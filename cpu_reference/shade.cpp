@@ -108,15 +108,8 @@ glm::dvec3 shade_pixel(const ShadeScene& scene, const harness::RenderParams& par
     gradient = decode_gradient(sample_dense(scene.bake_gradient, scene.bake, in.rest_position));
   } else {
     harness::ChipEyeBias chips{scene.eyes, sh.chip_eye_bias, sh.chip_eye_reach};
-    // The GPU's taps: float positions p +- step along each axis, central differences.
-    const auto height = [&](glm::vec3 q) { return harness::owl_wood(dvec3(q), params.wood, chips).w; };
     albedo_height = harness::owl_wood(rest_position, params.wood, chips);
-    const float h = scene.live_step;
-    const glm::vec3 p = in.rest_position;
-    gradient = dvec3(height(p + glm::vec3(h, 0, 0)) - height(p - glm::vec3(h, 0, 0)),
-                     height(p + glm::vec3(0, h, 0)) - height(p - glm::vec3(0, h, 0)),
-                     height(p + glm::vec3(0, 0, h)) - height(p - glm::vec3(0, 0, h))) /
-               (2.0 * double(h));
+    gradient = harness::owl_wood_gradient<double>(in.rest_position, glm::vec3(scene.live_step), params.wood, chips);
   }
 
   double displacement = 0;

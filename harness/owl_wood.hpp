@@ -45,4 +45,14 @@ glm::vec<4, T> owl_wood(const glm::vec<3, T>& p, const WoodParams& w, const Chip
   return criminowl::wood(p, owl_wood_params(w, p, b));
 }
 
+// glsl/owl/owl_wood.glsl's owlWoodTaps' gradient, in T: the taps at the float positions p +- step
+// along each axis (as the GPU forms them), central differences.
+template <class T>
+glm::vec<3, T> owl_wood_gradient(const glm::vec3& p, const glm::vec3& step, const WoodParams& w, const ChipEyeBias& b) {
+  using V = glm::vec<3, T>;
+  const auto h = [&](const glm::vec3& q) { return owl_wood(V(q), w, b).w; };
+  const glm::vec3 dx(step.x, 0, 0), dy(0, step.y, 0), dz(0, 0, step.z);
+  return V(h(p + dx) - h(p - dx), h(p + dy) - h(p - dy), h(p + dz) - h(p - dz)) / (T(2) * V(step));
+}
+
 }  // namespace criminowl::harness

@@ -54,32 +54,19 @@ vec3 bakeVoxelPosition(vec3 voxel) {
   return uBoundsLo + (voxel + 0.5) / vec3(uResolution) * (uBoundsHi - uBoundsLo);
 }
 
-// The wood at the voxel and, when uGradientTaps is 7, at its six neighbours one voxel away:
-// texel 0 (albedo + encoded height) in albedoHeight, texel 1 (encoded gradient) in gradient.
-// One call of wood() inside a loop whose trip count is a uniform: Mesa's llvmpipe inlines every
-// call site, and seven inlined copies of the layered wood take LLVM minutes to compile; one takes
-// a second. The loop costs nothing measurable next to the wood itself.
+// The wood at the voxel and, when uGradientTaps is 7, its gradient from the six neighbours one
+// voxel away (owlWoodTaps in owl/owl_wood.glsl): texel 0 (albedo + encoded height) in
+// albedoHeight, texel 1 (encoded gradient) in gradient.
 uniform int uGradientTaps;  // 1: no gradient, 7: the centre and six neighbours
 
 void bakeTexels(vec3 p, out vec4 albedoHeight, out vec4 gradient) {
   vec3 step = (uBoundsHi - uBoundsLo) / vec3(uResolution);
-  float plus[3], minus[3];
-  for (int tap = 0; tap < uGradientTaps; ++tap) {
-    int axis = (tap - 1) / 2;
-    vec3 offset = vec3(0.0);
-    if (tap > 0) offset[axis] = (tap % 2 == 1) ? step[axis] : -step[axis];
-    vec4 w = owlWood(p + offset, bakeWood);
-    if (tap == 0) {
-      albedoHeight = vec4(w.rgb, 0.5 + 0.5 * w.w);
-    } else if (tap % 2 == 1) {
-      plus[axis] = w.w;
-    } else {
-      minus[axis] = w.w;
-    }
-  }
+  vec4 centre;
+  vec3 g;
+  owlWoodTaps(p, step, uGradientTaps, bakeWood, centre, g);
+  albedoHeight = vec4(centre.rgb, 0.5 + 0.5 * centre.w);
   gradient = vec4(0.0);
   if (uGradientTaps < 7) return;
-  vec3 g = vec3(plus[0] - minus[0], plus[1] - minus[1], plus[2] - minus[2]) / (2.0 * step);
   float magnitude = length(g);
   vec3 direction = magnitude > 0.0 ? g / magnitude : vec3(0.0);
   gradient = vec4(0.5 + 0.5 * direction, magnitude / (magnitude + kBakeGradientScale));

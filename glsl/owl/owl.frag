@@ -40,7 +40,7 @@ layout(std430, binding = 4) readonly buffer OwlAoBlock { float owlVertexAo[]; };
 uniform vec3 uEye;              // the camera, object space
 uniform int uTextureSource;     // 0: live, 1: baked
 uniform float uLiveStep;        // the live gradient's central-difference step, object units
-uniform int uLiveTaps;          // 7 (1 skips the gradient); a uniform trip count: see owl/bake_wood.glsl
+uniform int uLiveTaps;          // 7 (1 skips the gradient); a uniform trip count: see owlWoodTaps
 uniform BakedVolume uBake;
 uniform sampler3D uBakeAlbedo;
 uniform sampler3D uBakeGradient;
@@ -70,25 +70,6 @@ uniform float uEnvIntensity;
 uniform float uEnvRotation;     // radians
 uniform int uDisplay;           // 1: tone-mapped sRGB for a window
 
-// The live wood at p and its height gradient: one owlWood call site in a loop (llvmpipe inlines
-// every call site; seven copies of the layered wood take LLVM minutes to compile).
-void liveWood(vec3 p, out vec4 albedoHeight, out vec3 gradient) {
-  float plus[3] = float[3](0.0, 0.0, 0.0);
-  float minus[3] = float[3](0.0, 0.0, 0.0);
-  albedoHeight = vec4(0.0);
-  for (int tap = 0; tap < uLiveTaps; ++tap) {
-    int axis = (tap - 1) / 2;
-    vec3 offset = vec3(0.0);
-    if (tap > 0) offset[axis] = (tap % 2 == 1) ? uLiveStep : -uLiveStep;
-    vec4 w = owlWood(p + offset, uWood);
-    if (tap == 0) albedoHeight = w;
-    else if (tap % 2 == 1) plus[axis] = w.w;
-    else minus[axis] = w.w;
-  }
-  gradient = uLiveTaps < 7 ? vec3(0.0)
-                           : vec3(plus[0] - minus[0], plus[1] - minus[1], plus[2] - minus[2]) / (2.0 * uLiveStep);
-}
-
 void main() {
   vec3 restPosition = owlRestPosition;
   vec3 restNormal = safenormalize(owlRestNormal);
@@ -98,7 +79,7 @@ void main() {
   vec4 albedoHeight;
   vec3 gradient;
   if (uTextureSource == 0) {
-    liveWood(restPosition, albedoHeight, gradient);
+    owlWoodTaps(restPosition, vec3(uLiveStep), uLiveTaps, uWood, albedoHeight, gradient);
   } else {
     albedoHeight = bakeDecodeAlbedoHeight(bakeSample(uBakeAlbedo, uBakeIndirection, uBake, restPosition));
     gradient = bakeDecodeGradient(bakeSample(uBakeGradient, uBakeIndirection, uBake, restPosition));

@@ -33,4 +33,27 @@ vec4 owlWood(vec3 p, WoodParams w) {
   return wood(p, owlWoodParams(w, p));
 }
 
+// The owl wood at p (centre) and, when taps is 7, its height gradient by central differences with
+// a step of step[axis] along each axis: (h(p + step_x) - h(p - step_x)) / (2 step_x), ...; taps 1
+// leaves the gradient 0. One owlWood call site in a loop whose trip count the caller passes from a
+// uniform: Mesa's llvmpipe inlines every call site, and seven inlined copies of the layered wood
+// take LLVM minutes to compile; one takes a second. The loop costs nothing measurable next to the
+// wood itself. The bakes (owl/bake_wood.glsl) and the live fragment stage (owl/owl.frag) both use
+// it; harness/owl_wood.hpp's owl_wood_gradient is its C++ twin.
+void owlWoodTaps(vec3 p, vec3 step, int taps, WoodParams w, out vec4 centre, out vec3 gradient) {
+  float plus[3] = float[3](0.0, 0.0, 0.0);
+  float minus[3] = float[3](0.0, 0.0, 0.0);
+  centre = vec4(0.0);
+  for (int tap = 0; tap < taps; ++tap) {
+    int axis = (tap - 1) / 2;
+    vec3 offset = vec3(0.0);
+    if (tap > 0) offset[axis] = (tap % 2 == 1) ? step[axis] : -step[axis];
+    vec4 v = owlWood(p + offset, w);
+    if (tap == 0) centre = v;
+    else if (tap % 2 == 1) plus[axis] = v.w;
+    else minus[axis] = v.w;
+  }
+  gradient = taps < 7 ? vec3(0.0) : vec3(plus[0] - minus[0], plus[1] - minus[1], plus[2] - minus[2]) / (2.0 * step);
+}
+
 #endif

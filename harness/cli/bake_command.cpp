@@ -15,6 +15,7 @@
 #include "harness/bake.hpp"
 #include "harness/bake_accuracy.hpp"
 #include "harness/cli/commands.hpp"
+#include "harness/cli/format.hpp"
 #include "harness/gl_context.hpp"
 #include "harness/obj_io.hpp"
 #include "harness/owl_mesh.hpp"
@@ -25,18 +26,6 @@ namespace h = criminowl::harness;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string mib(size_t bytes) {
-  std::ostringstream text;
-  text << std::fixed << std::setprecision(2) << double(bytes) / (1024.0 * 1024.0) << " MiB";
-  return text.str();
-}
-
-std::string fixed(double value, int digits) {
-  std::ostringstream text;
-  text << std::fixed << std::setprecision(digits) << value;
-  return text.str();
-}
 
 std::string sci(double value) {
   std::ostringstream text;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "harness/cli/commands.hpp"
+#include "harness/cli/format.hpp"
 #include "harness/obj_io.hpp"
 #include "harness/owl_mesh.hpp"
 
@@ -19,12 +20,6 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-std::string fixed(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
-  return buffer;
 }
 
 // "mesh: writing 20/200 owl_0019.obj" on stderr about every tenth of the way, and at the end.

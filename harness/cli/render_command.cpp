@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "harness/cli/commands.hpp"
+#include "harness/cli/format.hpp"
 #include "harness/gl_context.hpp"
 #include "harness/image_io.hpp"
 #include "harness/obj_io.hpp"
@@ -29,12 +30,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-std::string fixed(double value, int digits) {
-  std::ostringstream text;
-  text << std::fixed << std::setprecision(digits) << value;
-  return text.str();
-}
 
 std::string lower_extension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
