@@ -19,7 +19,7 @@ constexpr double kOwlPixelRel = 1e-2;
 constexpr double kOwlPixelOutlierFraction = 0.01;
 // No pixel beyond the wood bound: 5.3e-3 / 0.06 = 0.088, rounded up.
 constexpr double kOwlPixelMaxRel = 0.1;
-// The mean over the owl: 8x the measured 1.2e-4 (live, heavily chipped) and 1.6e-5 (baked).
+// The mean over the owl: 8x the measured 1.2e-4 (live, heavily chipped) and 1.2e-5 (baked).
 constexpr double kOwlPixelMeanRel = 1e-3;
 
 }  // namespace criminowl::harness::tol
