@@ -55,10 +55,12 @@ target_compile_options(criminowl_mirror INTERFACE
 
 if(CRIMINOWL_BUILD_HARNESS)
   include(scripts/cmake/harness.cmake)
+  include(scripts/cmake/criminowlShaderCheck.cmake)
 endif()
 if(CRIMINOWL_BUILD_HARNESS AND CRIMINOWL_BUILD_CLI)
   include(scripts/cmake/cli.cmake)
 endif()
+include(scripts/cmake/python.cmake)
 if(CRIMINOWL_BUILD_TESTS)
   include(CTest)
   add_subdirectory(tests)

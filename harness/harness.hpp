@@ -5,6 +5,8 @@
 //   GpuRunner, CheckOptions, Backend, check,
 //   format_table                                     harness/core/engine.hpp
 //   shared_headless_context                          harness/core/gl_context.hpp
+//   criminowl_register_checks (criminowl::check_main's
+//   main() calls it)                                 harness/check_main/check_main.hpp
 // Installed as <criminowl/harness.hpp>; link criminowl::harness (find_package(criminowl)).
 #pragma once
 
@@ -12,3 +14,4 @@
 #include "harness/core/gl_context.hpp"
 #include "harness/core/registry.hpp"
 #include "harness/core/shader.hpp"
+#include "harness/check_main/check_main.hpp"

@@ -9,6 +9,7 @@ packages=(
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev
   libcli11-dev glslang-tools libbenchmark-dev
   nlohmann-json3-dev xvfb xauth libimgui-dev python3-matplotlib python3-numpy
+  glslang-dev pybind11-dev python3-dev python3-pytest python3-mpmath
 )
 
 missing=()

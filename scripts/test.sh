@@ -19,11 +19,11 @@ if [ -e .clang-format ]; then
   bash scripts/format.sh --check
 fi
 stage "gcc release build (warnings as errors)"
-bash scripts/build.sh build
+bash scripts/build.sh build -DCRIMINOWL_REQUIRE_PYTHON=ON
 stage "tests"
 ctest --test-dir build --output-on-failure -j "$jobs"
 stage "clang release build (warnings as errors) and its cpu tests"
-bash scripts/build.sh build-clang -DCMAKE_CXX_COMPILER=clang++ -DCRIMINOWL_BUILD_BENCH=OFF
+bash scripts/build.sh build-clang -DCMAKE_CXX_COMPILER=clang++ -DCRIMINOWL_BUILD_BENCH=OFF -DCRIMINOWL_BUILD_PYTHON=OFF
 ctest --test-dir build-clang --output-on-failure -j "$jobs" -L cpu
 stage "sanitizers: the OBJ loader and the owl mesh under AddressSanitizer and UBSan"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCRIMINOWL_WERROR=ON \

@@ -37,6 +37,21 @@ if(CRIMINOWL_BUILD_HARNESS AND CRIMINOWL_BUILD_CLI)
     set_tests_properties("${test_topic}/${test_name}" PROPERTIES LABELS ${test_label})
   endforeach()
 endif()
+add_subdirectory(shader_check)
+add_subdirectory(python)
+# The README's "Testing your own shader function" examples, run exactly as written (CLI and
+# Python; the C++ one is a file of examples/downstream, which scripts/check_install.sh builds).
+if(TARGET criminowl_python AND TARGET criminowl)
+  add_test(NAME "readme: the user-shader examples run as written"
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/readme/run_readme_examples.py
+      ${PROJECT_SOURCE_DIR}/README.md --cli $<TARGET_FILE:criminowl> --python-dir ${PROJECT_BINARY_DIR}/python)
+  set_tests_properties("readme: the user-shader examples run as written" PROPERTIES LABELS "gpu;python" TIMEOUT 300)
+  add_test(NAME "bench: user_shader/check_expected_speed.py --quick runs"
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/user_shader/check_expected_speed.py --quick
+      --cli $<TARGET_FILE:criminowl>)
+  set_tests_properties("bench: user_shader/check_expected_speed.py --quick runs" PROPERTIES
+    LABELS "bench;gpu" TIMEOUT 300)
+endif()
 
 # The layering rule, include/ <- cpu_reference/ <- harness/ <- bench/: no header or source under
 # include/ or cpu_reference/ includes a harness, GL, EGL, GLFW or ImGui header, and harness/ never

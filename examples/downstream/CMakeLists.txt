@@ -20,3 +20,8 @@ target_compile_definitions(vignette_test PRIVATE USER_GLSL_DIR="${CMAKE_CURRENT_
 
 enable_testing()
 add_test(NAME vignette_test COMMAND vignette_test)
+
+# The same function checked without a test framework: vignette_checks.cpp registers it and
+# criminowl::check_main supplies main(); the ctest entry runs vignette_check --glsl-dir <this
+# folder>/glsl (100000 samples on cpu64, cpu32, gl and gl-frag; docs/shader_check.md).
+criminowl_add_shader_check(vignette_check SOURCES vignette_checks.cpp GLSL_DIRS glsl INCLUDE_DIRS include)

@@ -15,6 +15,7 @@
 #include "harness/core/gl_context.hpp"
 #include "harness/core/registry.hpp"
 #include "harness/core/shader.hpp"
+#include "harness/core/user_function.hpp"
 
 namespace criminowl::cli {
 
@@ -27,6 +28,19 @@ const h::FunctionSpec& find_function(const std::string& name) {
   throw UsageError("unknown function \"" + name + "\" (criminowl eval --list shows the functions)");
 }
 
+// The function a command works on: a user's, read from --source, or the library's of that name.
+h::FunctionSpec resolve_function(const std::string& name, const SourceArgs& source) {
+  if (source.file.empty()) {
+    if (!source.include_dirs.empty() || !source.signature.empty())
+      throw UsageError("--include-dir and --signature need --source FILE");
+    return find_function(name);
+  }
+  if (name.empty()) throw UsageError("--source " + source.file + " needs --function NAME");
+  h::UserSource user{source.file, name, source.signature, {}};
+  for (const auto& dir : source.include_dirs) user.include_dirs.emplace_back(dir);
+  return h::load_user_function(user);
+}
+
 h::Backend to_backend(const std::string& name) {
   if (const auto backend = h::parse_backend(name)) return *backend;
   std::string names;
@@ -34,39 +48,54 @@ h::Backend to_backend(const std::string& name) {
   throw UsageError("unknown backend \"" + name + "\" (expected one of " + names + ")");
 }
 
-// The scalar kind of each input column, in the order of spec.input_columns().
-std::vector<h::ScalarKind> column_kinds(const h::FunctionSpec& spec) {
-  std::vector<h::ScalarKind> kinds;
-  for (const auto& arg : spec.args) kinds.insert(kinds.end(), size_t(arg.type.components), arg.type.kind);
-  return kinds;
+// A function read from GLSL runs on the GPU only.
+void require_backend(const h::FunctionSpec& spec, h::Backend backend) {
+  if (!spec.has_mirror() && !h::backend_needs_gl(backend))
+    throw UsageError(spec.name + " was read from its GLSL and has no C++ mirror: " + h::backend_name(backend) +
+                     " needs one (use --backend gl or gl-frag)");
 }
 
-// Each field becomes the float (or int) the shader receives, parsed from its text once, so every
-// backend sees the same bits and cpu64 is the exact reference for them.
-h::InputSet read_inputs(const h::FunctionSpec& spec, std::istream& in, const std::string& source) {
+// Each field becomes the float (or int, or uint) the shader receives, parsed from its text once,
+// so every backend sees the same bits and cpu64 is the exact reference for them. With
+// `expected`, the output columns are read too, in double: the user's reference.
+h::InputSet read_samples(const h::FunctionSpec& spec, std::istream& in, const std::string& source,
+                         std::vector<double>* expected) {
   h::CsvReader reader(in, source);
-  const auto index = reader.require_columns(spec.input_columns());
-  const auto kinds = column_kinds(spec);
+  std::vector<std::string> columns = spec.input_columns();
+  const size_t in_n = columns.size();
+  if (expected) {
+    const auto outputs = spec.output_columns();
+    columns.insert(columns.end(), outputs.begin(), outputs.end());
+  }
+  const auto index = reader.require_columns(columns);
+  const auto kinds = spec.input_kinds();
   h::InputSet inputs;
   inputs.components = spec.input_components();
-  std::vector<double> sample(kinds.size());
+  std::vector<double> sample(in_n);
   while (reader.next()) {
-    for (size_t c = 0; c < kinds.size(); ++c) {
+    for (size_t c = 0; c < in_n; ++c) {
       const auto field = reader.field(index[c]);
-      sample[c] = kinds[c] == h::ScalarKind::Int ? double(h::parse_int(field)) : double(h::parse_float(field));
+      switch (kinds[c]) {
+        case h::ScalarKind::Float: sample[c] = double(h::parse_float(field)); break;
+        case h::ScalarKind::Int: sample[c] = double(h::parse_int(field)); break;
+        case h::ScalarKind::Uint: sample[c] = double(h::parse_uint(field)); break;
+      }
     }
+    if (expected)
+      for (size_t c = in_n; c < columns.size(); ++c) expected->push_back(h::parse_double(reader.field(index[c])));
     inputs.add(sample.data(), h::SampleKind::User);
+    inputs.lines.push_back(reader.line());
   }
   return inputs;
 }
 
-h::InputSet read_inputs(const h::FunctionSpec& spec, const std::string& path) {
-  if (path == "-") return read_inputs(spec, std::cin, "<stdin>");
+h::InputSet read_samples(const h::FunctionSpec& spec, const std::string& path, std::vector<double>* expected) {
+  if (path == "-") return read_samples(spec, std::cin, "<stdin>", expected);
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw std::runtime_error("cannot read " + path + ": is a directory");
   std::ifstream file(path, std::ios::binary);
   if (!file) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
-  return read_inputs(spec, file, path);
+  return read_samples(spec, file, path, expected);
 }
 
 void write_results(const h::FunctionSpec& spec, h::Backend backend, const std::vector<double>& results,
@@ -75,12 +104,17 @@ void write_results(const h::FunctionSpec& spec, h::Backend backend, const std::v
   const size_t n = size_t(spec.output_components());
   // cpu64 results are doubles; every other backend computes in float, whose shortest text is shorter.
   const bool in_double = backend == h::Backend::Cpu64;
+  const bool integer = spec.result.kind != h::ScalarKind::Float;
   std::string line;
   for (size_t i = 0; i < results.size(); i += n) {
     line.clear();
     for (size_t k = 0; k < n; ++k) {
       if (k) line += ',';
-      line += in_double ? h::format_double(results[i + k]) : h::format_float(float(results[i + k]));
+      if (integer) {
+        line += std::to_string(static_cast<long long>(results[i + k]));
+      } else {
+        line += in_double ? h::format_double(results[i + k]) : h::format_float(float(results[i + k]));
+      }
     }
     line += '\n';
     out << line;
@@ -97,11 +131,14 @@ int list_functions(std::ostream& out) {
 }
 
 int eval(const EvalArgs& args) {
-  if (args.function.empty()) throw UsageError("eval needs a function NAME (or --list)");
-  const auto& spec = find_function(args.function);
-  const auto backend = to_backend(args.backend);
+  if (args.function.empty())
+    throw UsageError(args.source.file.empty() ? "eval needs a function NAME (or --list)"
+                                              : "--source " + args.source.file + " needs --function NAME");
+  const h::FunctionSpec spec = resolve_function(args.function, args.source);
+  const auto backend = to_backend(args.backend.empty() ? (spec.has_mirror() ? "cpu64" : "gl") : args.backend);
+  require_backend(spec, backend);
   h::AtomicFile output(args.out);  // first: an unwritable output fails before any work
-  const auto inputs = read_inputs(spec, args.in);
+  const auto inputs = read_samples(spec, args.in, nullptr);
 
   std::vector<double> results;
   if (inputs.size() == 0) {
@@ -114,33 +151,89 @@ int eval(const EvalArgs& args) {
     results = h::evaluate(spec, backend, inputs, nullptr);
   }
   if (results.size() != inputs.size() * size_t(spec.output_components()))
-    throw std::logic_error(spec.name + " on " + args.backend + ": " + std::to_string(results.size()) + " results for " +
-                           std::to_string(inputs.size()) + " inputs");
+    throw std::logic_error(spec.name + " on " + h::backend_name(backend) + ": " + std::to_string(results.size()) +
+                           " results for " + std::to_string(inputs.size()) + " inputs");
 
   write_results(spec, backend, results, output.stream());
   output.commit();
   return exit_ok;
 }
 
+namespace {
+
+// `check --expected`: one function against the user's values, on the asked backends.
+int check_expected(const CheckArgs& args, std::vector<h::Backend> backends, std::ostream& out) {
+  if (args.functions.size() > 1 || (args.functions.size() == 1 && !args.source.function.empty()))
+    throw UsageError("--expected checks one function");
+  const std::string name = args.source.function.empty() ? args.functions.front() : args.source.function;
+  const h::FunctionSpec spec = resolve_function(name, args.source);
+  if (args.tolerance.empty() && !spec.has_mirror())
+    throw UsageError("--expected for a --source function needs --tolerance (for example ulp:4 or abs:1e-6)");
+  const h::Tolerance tolerance = args.tolerance.empty() ? spec.error_tolerance : h::parse_tolerance(args.tolerance);
+  if (backends.empty()) {
+    backends = {h::Backend::Gl, h::Backend::GlFrag};
+    if (spec.has_mirror()) backends.insert(backends.begin(), {h::Backend::Cpu64, h::Backend::Cpu32});
+  }
+  for (const auto backend : backends) require_backend(spec, backend);
+  std::optional<h::AtomicFile> csv;
+  if (!args.csv.empty()) csv.emplace(args.csv);
+  std::vector<double> expected;
+  const h::InputSet inputs = read_samples(spec, args.expected, &expected);
+
+  std::vector<h::CheckRow> rows;
+  if (std::any_of(backends.begin(), backends.end(), h::backend_needs_gl)) {
+    auto& context = h::shared_headless_context();
+    out << "renderer: " << context.describe() << std::endl;
+    const h::ShaderLibrary library;
+    h::GpuRunner gpu(context, library);
+    rows = h::check_expected(spec, inputs, expected, tolerance, backends, &gpu);
+  } else {
+    rows = h::check_expected(spec, inputs, expected, tolerance, backends, nullptr);
+  }
+  out << h::format_table(rows);
+  if (csv) {
+    csv->stream() << h::format_csv(rows);
+    csv->commit();
+  }
+  const bool pass = std::all_of(rows.begin(), rows.end(), [](const h::CheckRow& row) { return row.stats.pass; });
+  return pass ? exit_ok : exit_check_failed;
+}
+
+}  // namespace
+
 int check(const CheckArgs& args, std::ostream& out) {
+  std::vector<h::Backend> backends;
+  for (const auto& name : args.backends) {
+    const auto backend = to_backend(name);
+    if (std::find(backends.begin(), backends.end(), backend) == backends.end()) backends.push_back(backend);
+  }
+  if (!args.tolerance.empty()) h::parse_tolerance(args.tolerance);  // a bad spec fails before any work
+  if (!args.expected.empty()) return check_expected(args, backends, out);
+  if (!args.source.file.empty())
+    throw UsageError("--source " + args.source.file +
+                     " needs --expected CSV: a function read from its GLSL has no C++ mirror to compare with");
+
+  // With --tolerance, each function is checked against that tolerance instead of its own.
+  std::vector<h::FunctionSpec> overridden;
   std::vector<const h::FunctionSpec*> functions;
   for (const auto& name : args.functions) {
     const auto* spec = &find_function(name);
     if (std::find(functions.begin(), functions.end(), spec) == functions.end()) functions.push_back(spec);
   }
   if (functions.empty()) functions = h::library_registry().all();
+  if (!args.tolerance.empty()) {
+    overridden.reserve(functions.size());
+    for (auto*& spec : functions) {
+      overridden.push_back(*spec);
+      overridden.back().error_tolerance = h::parse_tolerance(args.tolerance);
+      spec = &overridden.back();
+    }
+  }
 
   h::CheckOptions options;
   options.inputs.random = args.samples;
   options.inputs.seed = args.seed;
-  if (!args.backends.empty()) {
-    options.backends.clear();
-    for (const auto& name : args.backends) {
-      const auto backend = to_backend(name);
-      if (std::find(options.backends.begin(), options.backends.end(), backend) == options.backends.end())
-        options.backends.push_back(backend);
-    }
-  }
+  if (!backends.empty()) options.backends = backends;
   std::optional<h::AtomicFile> csv;
   if (!args.csv.empty()) csv.emplace(args.csv);  // before the run: a bad path fails in seconds
 

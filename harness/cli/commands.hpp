@@ -22,27 +22,41 @@ constexpr int exit_ok = 0;
 constexpr int exit_check_failed = 1;
 constexpr int exit_error = 2;
 
+// A user's GLSL function (--source FILE --function NAME [--signature S] [--include-dir DIR...]).
+struct SourceArgs {
+  std::string file;  // none when empty: the function is the library's
+  std::string function;
+  std::string signature;
+  std::vector<std::string> include_dirs;
+};
+
 struct EvalArgs {
   bool list = false;
   std::string function;
-  std::string backend = "cpu64";
+  std::string backend;  // cpu64 for a library function, gl for a --source one, when empty
   std::string in = "-";
   std::string out = "-";
+  SourceArgs source;
 };
 
 struct CheckArgs {
   std::vector<std::string> functions;  // all when empty
   size_t samples = 1000000;
   uint64_t seed = 1;
-  std::vector<std::string> backends;  // all four when empty
+  std::vector<std::string> backends;  // all four when empty (gl and gl-frag for --source)
   std::string csv;                    // no CSV when empty
+  std::string expected;               // a CSV of inputs and expected outputs: the reference
+  std::string tolerance;              // "ulp:N,abs:X,rel:X": overrides the registered one
+  SourceArgs source;
 };
 
 // `eval --list`: name TAB input columns TAB output columns TAB summary, one line per function.
 int list_functions(std::ostream& out);
-// `eval NAME`: evaluates the function on every row of a CSV and writes the results as CSV.
+// `eval NAME` or `eval --source FILE --function NAME`: evaluates the function on every row of a
+// CSV and writes the results as CSV.
 int eval(const EvalArgs& args);
-// `check`: the accuracy table of the functions on the backends.
+// `check`: the accuracy table of the functions on the backends, against cpu64, or against the
+// values of an --expected CSV (a library function's, or a --source function's).
 int check(const CheckArgs& args, std::ostream& out);
 // `info`: the headless GL context and where the GLSL sources are found.
 int info(std::ostream& out);

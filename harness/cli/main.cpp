@@ -30,6 +30,20 @@ const CLI::Validator kUnsigned(
     },
     "");
 
+// --source, --function, --signature and --include-dir: the same options on eval and check.
+void add_source_options(CLI::App* command, cli::SourceArgs& source) {
+  command->add_option("--source,-s", source.file, "A GLSL file of your own that defines the function")
+      ->check(CLI::ExistingFile);
+  command->add_option("--function,-f", source.function, "The function in --source to use");
+  command->add_option("--signature", source.signature,
+                      "Which overload of --function, as \"float(vec3,float)\" (when the name is overloaded)");
+  command
+      ->add_option("--include-dir,-I", source.include_dirs,
+                   "Where the #includes of --source are found (repeatable), before criminowl's GLSL library")
+      ->allow_extra_args(false)
+      ->check(CLI::ExistingDirectory);
+}
+
 int report(const std::string& message) {
   std::cerr << "criminowl: error: " << message << '\n';
   return cli::exit_error;
@@ -46,8 +60,8 @@ int main(int argc, char** argv) {
   auto* list = eval->add_flag("--list", eval_args.list,
                               "List the functions: name, input columns, output columns, summary (TAB separated)");
   eval->add_option("function", eval_args.function, "The function to evaluate")->excludes(list);
-  eval->add_option("--backend,-b", eval_args.backend, "cpu64, cpu32, gl or gl-frag")
-      ->capture_default_str()
+  eval->add_option("--backend,-b", eval_args.backend,
+                   "cpu64, cpu32, gl or gl-frag (default: cpu64, or gl for a --source function)")
       ->excludes(list);
   eval->add_option("--in,-i", eval_args.in, "Input CSV: a header naming the input columns, then rows; - is stdin")
       ->capture_default_str()
@@ -55,9 +69,11 @@ int main(int argc, char** argv) {
   eval->add_option("--out,-o", eval_args.out, "Output CSV, written only when complete; - is stdout")
       ->capture_default_str()
       ->excludes(list);
+  add_source_options(eval, eval_args.source);
 
   cli::CheckArgs check_args;
-  auto* check = app.add_subcommand("check", "Measure each function's error on each backend against cpu64");
+  auto* check = app.add_subcommand(
+      "check", "Measure each function's error on each backend against cpu64, or against an --expected CSV");
   check->add_option("functions", check_args.functions, "Functions to check (all when none are named)");
   check->add_option("--samples,-n", check_args.samples, "Seeded random samples per function")
       ->capture_default_str()
@@ -68,6 +84,13 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false)
       ->delimiter(',');
   check->add_option("--csv", check_args.csv, "Also write the table as CSV to this file (- is stdout)");
+  check->add_option("--expected,-e", check_args.expected,
+                    "A CSV of inputs and expected outputs (out or out.x, ...), computed by your reference: "
+                    "compare with it instead of cpu64");
+  check->add_option("--tolerance,-t", check_args.tolerance,
+                    "ulp:N, abs:X or rel:X, or several joined by commas (a sample passes when one holds); "
+                    "overrides the function's own");
+  add_source_options(check, check_args.source);
 
   auto* info = app.add_subcommand("info", "Show the headless GL context and the GLSL directories");
 
@@ -90,7 +113,16 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*eval && !eval_args.list && !eval_args.source.function.empty()) {
+      if (!eval_args.function.empty() && eval_args.function != eval_args.source.function)
+        return report("two function names: " + eval_args.function + " and --function " + eval_args.source.function);
+      eval_args.function = eval_args.source.function;
+    }
     if (*eval) return eval_args.list ? cli::list_functions(std::cout) : cli::eval(eval_args);
+    if (*check && check_args.source.file.empty() && !check_args.source.function.empty()) {
+      check_args.functions.push_back(check_args.source.function);  // --function NAME names a library function
+      check_args.source.function.clear();
+    }
     if (*check) return cli::check(check_args, std::cout);
     if (*info) return cli::info(std::cout);
     if (*ibl) return cli::ibl(ibl_args, std::cout);

@@ -1,5 +1,6 @@
 #include "harness/core/engine.hpp"
 #include "harness/core/float_round.hpp"
+#include "harness/io/csv.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -79,8 +80,10 @@ void round_to_kinds(double* v, const std::vector<ScalarKind>& kinds) {
   for (size_t k = 0; k < kinds.size(); ++k) {
     if (kinds[k] == ScalarKind::Float) {
       v[k] = double(criminowl::harness::round_to_float(std::clamp(v[k], -kFltMax, kFltMax)));
-    } else {
+    } else if (kinds[k] == ScalarKind::Int) {
       v[k] = std::nearbyint(std::clamp(v[k], -2147483648.0, 2147483647.0));
+    } else {
+      v[k] = std::nearbyint(std::clamp(v[k], 0.0, 4294967295.0));
     }
   }
 }
@@ -165,8 +168,76 @@ InputSet make_inputs(const FunctionSpec& spec, const InputOptions& options) {
   return set;
 }
 
+InputSet inputs_from_columns(const FunctionSpec& spec, const std::vector<Column>& columns) {
+  const std::vector<std::string> names = spec.input_columns();
+  const std::vector<ScalarKind> kinds = spec.input_kinds();
+  std::vector<const Column*> by_index(names.size(), nullptr);
+  std::string extra, repeated;
+  for (const Column& c : columns) {
+    const auto at = std::find(names.begin(), names.end(), c.name);
+    if (at == names.end()) {
+      extra += (extra.empty() ? "" : ", ") + c.name;
+      continue;
+    }
+    const Column*& slot = by_index[size_t(at - names.begin())];
+    if (slot) repeated += (repeated.empty() ? "" : ", ") + c.name;
+    slot = &c;
+  }
+  std::string missing;
+  for (size_t k = 0; k < names.size(); ++k)
+    if (!by_index[k]) missing += (missing.empty() ? "" : ", ") + names[k];
+  std::string all;
+  for (const auto& n : names) all += (all.empty() ? "" : ",") + n;
+  if (!missing.empty() || !extra.empty() || !repeated.empty()) {
+    std::string what = spec.name + " takes the columns " + all + ":";
+    if (!missing.empty()) what += " missing " + missing + ";";
+    if (!extra.empty()) what += " unknown " + extra + ";";
+    if (!repeated.empty()) what += " given twice " + repeated + ";";
+    what.pop_back();
+    throw std::invalid_argument(what);
+  }
+  const size_t rows = by_index.empty() ? 0 : by_index[0]->values.size();
+  for (size_t k = 0; k < names.size(); ++k)
+    if (by_index[k]->values.size() != rows)
+      throw std::invalid_argument(spec.name + ": column " + names[k] + " has " +
+                                  std::to_string(by_index[k]->values.size()) + " values, column " + names[0] + " has " +
+                                  std::to_string(rows));
+  InputSet set;
+  set.components = int(names.size());
+  set.values.resize(rows * names.size());
+  set.kinds.assign(rows, SampleKind::User);
+  for (size_t k = 0; k < names.size(); ++k) {
+    const double* in = by_index[k]->values.data();
+    for (size_t i = 0; i < rows; ++i) {
+      const double v = in[i];
+      double& slot = set.values[i * names.size() + k];
+      auto bad = [&](const std::string& why) {
+        throw std::invalid_argument(spec.name + ": column " + names[k] + ", row " + std::to_string(i) + ": " +
+                                    format_double(v) + " " + why);
+      };
+      if (kinds[k] == ScalarKind::Float) {
+        // FLT_MAX + half an ulp and beyond round to infinity (and converting them is undefined).
+        if (std::isfinite(v) && std::fabs(v) >= 0x1.ffffffp+127) bad("is out of float range (|x| <= 3.4028235e+38)");
+        slot = double(criminowl::harness::round_to_float(v));
+      } else {
+        const double lo = kinds[k] == ScalarKind::Int ? -2147483648.0 : 0.0;
+        const double hi = kinds[k] == ScalarKind::Int ? 2147483647.0 : 4294967295.0;
+        if (!(v == std::floor(v)) || v < lo || v > hi)
+          bad(kinds[k] == ScalarKind::Int ? "is not an int" : "is not a uint");
+        slot = v;
+      }
+    }
+  }
+  return set;
+}
+
 std::vector<double> evaluate(const FunctionSpec& spec, Backend backend, const InputSet& inputs, GpuRunner* gpu) {
   const int in_n = spec.input_components(), out_n = spec.output_components();
+  if (!backend_needs_gl(backend) && !spec.has_mirror())
+    throw std::invalid_argument(spec.name +
+                                " has no C++ mirror (it was read from its GLSL), so it runs on gl and "
+                                "gl-frag only, not on " +
+                                backend_name(backend));
   if (inputs.components != in_n)
     throw std::invalid_argument(spec.name + ": inputs have " + std::to_string(inputs.components) +
                                 " components, the function takes " + std::to_string(in_n));
@@ -206,9 +277,19 @@ double ulp_distance(double value, double reference) {
   return std::fabs(value - reference) / spacing;
 }
 
-ErrorStats compare(const FunctionSpec& spec, const InputSet& inputs, const std::vector<double>& out,
-                   const std::vector<double>& reference) {
+namespace {
+
+// How compare() judges: the tolerance, and whether a non-finite reference (values computed
+// elsewhere, which may be meant to be NaN or Inf) is met by the same non-finite result.
+struct Judgement {
+  const Tolerance& tolerance;
+  bool match_nonfinite = false;
+};
+
+ErrorStats compare_with(const FunctionSpec& spec, const InputSet& inputs, const std::vector<double>& out,
+                        const std::vector<double>& reference, const Judgement& judge) {
   const int out_n = spec.output_components();
+  const bool integer = spec.result.kind != ScalarKind::Float;
   ErrorStats s;
   s.samples = inputs.size();
   double ulp_sum = 0;
@@ -229,19 +310,26 @@ ErrorStats compare(const FunctionSpec& spec, const InputSet& inputs, const std::
     s.worst_reference = reference[i * size_t(out_n) + c];
   };
   for (size_t i = 0; i < inputs.size(); ++i) {
-    const bool checked = inputs.kinds[i] == SampleKind::Random || inputs.kinds[i] == SampleKind::Grid;
+    const bool checked = inputs.kinds[i] != SampleKind::Extreme;
     if (checked) ++s.checked;
     for (int c = 0; c < out_n; ++c) {
       const double v = out[i * size_t(out_n) + size_t(c)];
       const double r = reference[i * size_t(out_n) + size_t(c)];
-      if (std::isnan(v)) {
-        ++s.nan;
-        mark(i, size_t(c), "NaN", true, INFINITY);
+      if (judge.match_nonfinite && !std::isfinite(r)) {
+        // Expected NaN or Inf: met by the same, and anything else is over tolerance.
+        s.nan += std::isnan(v);
+        s.inf += std::isinf(v);
+        if (checked && !(std::isnan(r) ? std::isnan(v) : v == r)) {
+          ++s.over_tolerance;
+          mark(i, size_t(c), "over tolerance", true, INFINITY);
+        }
         continue;
       }
-      if (std::isinf(v)) {
-        ++s.inf;
-        mark(i, size_t(c), "Inf", true, INFINITY);
+      if (std::isnan(v) || std::isinf(v)) {
+        ++(std::isnan(v) ? s.nan : s.inf);
+        // Against expected values a NaN or Inf where a number is expected is outside any tolerance.
+        if (judge.match_nonfinite && checked) ++s.over_tolerance;
+        mark(i, size_t(c), std::isnan(v) ? "NaN" : "Inf", true, INFINITY);
         continue;
       }
       if (spec.documented_range && (v < spec.documented_range->lo || v > spec.documented_range->hi)) {
@@ -249,7 +337,8 @@ ErrorStats compare(const FunctionSpec& spec, const InputSet& inputs, const std::
         mark(i, size_t(c), "outside the documented range", true, INFINITY);
       }
       const double abs_error = std::fabs(v - r);
-      const double ulp = ulp_distance(v, r);
+      // An integer result's unit in the last place is 1.
+      const double ulp = integer ? abs_error : ulp_distance(v, r);
       const double rel = r == 0 ? (v == 0 ? 0 : INFINITY) : abs_error / std::fabs(r);
       if (!checked || !std::isfinite(r)) continue;
       s.max_abs = std::max(s.max_abs, abs_error);
@@ -259,14 +348,21 @@ ErrorStats compare(const FunctionSpec& spec, const InputSet& inputs, const std::
         ulp_sum += ulp;
         ++ulp_count;
       }
-      const bool ok = spec.error_tolerance.accepts(ulp, abs_error, rel);
+      const bool ok = judge.tolerance.accepts(ulp, abs_error, rel);
       if (!ok) ++s.over_tolerance;
       mark(i, size_t(c), ok ? "largest abs error" : "over tolerance", !ok, abs_error);
     }
   }
   s.mean_ulp = ulp_count ? ulp_sum / double(ulp_count) : 0;
-  s.pass = s.nan == 0 && s.inf == 0 && s.out_of_range == 0 && s.over_tolerance == 0;
+  s.pass = s.out_of_range == 0 && s.over_tolerance == 0 && (judge.match_nonfinite || (s.nan == 0 && s.inf == 0));
   return s;
+}
+
+}  // namespace
+
+ErrorStats compare(const FunctionSpec& spec, const InputSet& inputs, const std::vector<double>& out,
+                   const std::vector<double>& reference) {
+  return compare_with(spec, inputs, out, reference, Judgement{spec.error_tolerance});
 }
 
 namespace {
@@ -277,6 +373,7 @@ std::string describe_sample(const FunctionSpec& spec, const InputSet& inputs, si
     for (size_t j = 0; j < i; ++j) e += inputs.kinds[j] == SampleKind::Extreme;
     text += " (extreme: " + inputs.extreme_names[e] + ")";
   }
+  if (i < inputs.lines.size()) text += " (line " + std::to_string(inputs.lines[i]) + ")";
   return text;
 }
 }  // namespace
@@ -300,6 +397,11 @@ double max_abs_difference(const FunctionSpec& spec, const InputSet& inputs, cons
 std::vector<CheckRow> check(const std::vector<const FunctionSpec*>& functions, const CheckOptions& options,
                             GpuRunner* gpu) {
   std::vector<CheckRow> rows;
+  for (const FunctionSpec* spec : functions)
+    if (!spec->has_mirror())
+      throw std::invalid_argument(spec->name +
+                                  " has no C++ mirror to check against: give expected values "
+                                  "(check_expected, or `criminowl check --expected`)");
   for (const FunctionSpec* spec : functions) {
     const InputSet inputs = make_inputs(*spec, options.inputs);
     const std::vector<double> reference = evaluate(*spec, Backend::Cpu64, inputs, nullptr);
@@ -322,6 +424,32 @@ std::vector<CheckRow> check(const std::vector<const FunctionSpec*>& functions, c
       if (row.stats.worst) row.worst_input = describe_sample(*spec, inputs, *row.stats.worst);
       rows.push_back(std::move(row));
     }
+  }
+  return rows;
+}
+
+std::vector<CheckRow> check_expected(const FunctionSpec& spec, const InputSet& inputs,
+                                     const std::vector<double>& expected, const Tolerance& tolerance,
+                                     const std::vector<Backend>& backends, GpuRunner* gpu) {
+  if (expected.size() != inputs.size() * size_t(spec.output_components()))
+    throw std::invalid_argument(spec.name + ": " + std::to_string(expected.size()) + " expected values for " +
+                                std::to_string(inputs.size()) + " samples of " +
+                                std::to_string(spec.output_components()) + " components");
+  std::vector<CheckRow> rows;
+  for (Backend backend : backends) {
+    if (gpu) gpu->prepare(spec, backend);
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<double> out = evaluate(spec, backend, inputs, gpu);
+    const auto stop = std::chrono::steady_clock::now();
+    CheckRow row;
+    row.function = spec.name;
+    row.backend = backend;
+    row.stats = compare_with(spec, inputs, out, expected, Judgement{tolerance, true});
+    row.tolerance = tolerance.describe();
+    row.reference = "expected";
+    row.seconds = std::chrono::duration<double>(stop - start).count();
+    if (row.stats.worst) row.worst_input = describe_sample(spec, inputs, *row.stats.worst);
+    rows.push_back(std::move(row));
   }
   return rows;
 }
@@ -372,8 +500,8 @@ std::string format_table(const std::vector<CheckRow>& rows) {
   for (const auto& r : rows) {
     if (r.stats.pass || !r.stats.worst) continue;
     out << "  " << r.function << " on " << backend_name(r.backend) << ": " << r.stats.worst_reason << " at sample "
-        << *r.stats.worst << " [" << r.worst_input << "], got " << number(r.stats.worst_value, 9) << ", cpu64 "
-        << number(r.stats.worst_reference, 9) << "\n";
+        << *r.stats.worst << " [" << r.worst_input << "], got " << number(r.stats.worst_value, 9) << ", "
+        << (r.reference.empty() ? "cpu64" : r.reference) << " " << number(r.stats.worst_reference, 9) << "\n";
   }
   return out.str();
 }

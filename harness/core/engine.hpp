@@ -37,6 +37,9 @@ struct InputSet {
   std::vector<double> values;  // size() * components, each exactly a float (or an int)
   std::vector<SampleKind> kinds;
   std::vector<std::string> extreme_names;  // one per Extreme sample, in order
+  // Where each sample was read from, when it was (the CSV's physical line, 1-based): reports name
+  // the line of the worst sample. Empty for generated samples.
+  std::vector<int> lines;
   size_t size() const { return kinds.size(); }
   const double* sample(size_t i) const { return values.data() + i * size_t(components); }
   void add(const double* v, SampleKind kind, std::string name = {});
@@ -51,6 +54,18 @@ struct InputOptions {
 
 // Rounds every float component to float and every int component to an integer.
 InputSet make_inputs(const FunctionSpec& spec, const InputOptions& options);
+
+// One named column of values (an input column such as "p.x", or an output column "out.y").
+struct Column {
+  std::string name;
+  std::vector<double> values;
+};
+
+// The samples given as columns, one per input column of the function (spec.input_columns()), in
+// any order. Floats are rounded to float (an error when finite past FLT_MAX, as in eval), ints and
+// uints must be integers in their range. Throws std::invalid_argument naming the missing, extra or
+// repeated columns, columns of different lengths, or the column and row of a bad value.
+InputSet inputs_from_columns(const FunctionSpec& spec, const std::vector<Column>& columns);
 
 // Runs the GPU backends. Programs are compiled once per function and backend and cached.
 class GpuRunner {
@@ -101,7 +116,8 @@ struct CheckRow {
   Backend backend;
   ErrorStats stats;
   std::string tolerance;
-  std::string worst_input;  // format_input of the worst sample, with its extreme's name
+  std::string worst_input;  // format_input of the worst sample, with its extreme's name or its line
+  std::string reference;    // what the results are compared with: "cpu64" when empty, or "expected"
   double seconds = 0;       // evaluation wall time (GPU: generation excluded, read-back included)
 };
 
@@ -113,6 +129,14 @@ struct CheckOptions {
 // Checks each function on each backend against cpu64; `gpu` may be null when no GL backend is asked.
 std::vector<CheckRow> check(const std::vector<const FunctionSpec*>& functions, const CheckOptions& options,
                             GpuRunner* gpu);
+
+// Checks a function (with or without a mirror) against values computed elsewhere: `expected` holds
+// output_components() values per sample of `inputs`, and is the reference of every backend. An
+// expected NaN or Inf is met only by the same NaN or Inf (those samples are not failures then);
+// every sample is held to `tolerance`. `gpu` may be null when no GL backend is asked.
+std::vector<CheckRow> check_expected(const FunctionSpec& spec, const InputSet& inputs,
+                                     const std::vector<double>& expected, const Tolerance& tolerance,
+                                     const std::vector<Backend>& backends, GpuRunner* gpu);
 
 // The accuracy table as text (aligned columns) and as CSV.
 std::string format_table(const std::vector<CheckRow>& rows);

@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <stdexcept>
+#include <tuple>
 
 #include "harness/core/codegen.hpp"
 #include "harness/core/engine.hpp"
@@ -25,14 +27,37 @@ constexpr int kFragmentWidth = 2048;
 
 uint32_t to_word(double v, ScalarKind kind) {
   uint32_t word;
-  if (kind == ScalarKind::Float) {
-    const float f = float(v);
-    std::memcpy(&word, &f, sizeof word);
-  } else {
-    const int32_t i = int32_t(v);
-    std::memcpy(&word, &i, sizeof word);
+  switch (kind) {
+    case ScalarKind::Float: {
+      const float f = float(v);
+      std::memcpy(&word, &f, sizeof word);
+      return word;
+    }
+    case ScalarKind::Int: {
+      const int32_t i = int32_t(v);
+      std::memcpy(&word, &i, sizeof word);
+      return word;
+    }
+    case ScalarKind::Uint: return uint32_t(v);
   }
-  return word;
+  return 0;
+}
+
+double from_word(uint32_t word, ScalarKind kind) {
+  switch (kind) {
+    case ScalarKind::Float: {
+      float f;
+      std::memcpy(&f, &word, sizeof f);
+      return f;
+    }
+    case ScalarKind::Int: {
+      int32_t i;
+      std::memcpy(&i, &word, sizeof i);
+      return i;
+    }
+    case ScalarKind::Uint: return word;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -40,23 +65,31 @@ uint32_t to_word(double v, ScalarKind kind) {
 struct GpuRunner::Impl {
   GlContext& context;
   const ShaderLibrary& library;
-  std::map<std::pair<std::string, Backend>, Program> programs;
+  // By GLSL file, function and argument types, so that a user's function of a library function's
+  // name, and each overload, is its own.
+  std::map<std::tuple<std::string, std::string, std::string, Backend>, Program> programs;
   GLuint vao = 0;
 
   Impl(GlContext& c, const ShaderLibrary& l) : context(c), library(l) {}
 
   const Program& program(const FunctionSpec& spec, Backend backend) {
-    const auto key = std::make_pair(spec.name, backend);
+    std::string types;
+    for (const auto& arg : spec.args) types += arg.type.glsl() + ",";
+    const auto key = std::make_tuple(spec.glsl_include, spec.glsl_function(), types, backend);
     auto it = programs.find(key);
     if (it != programs.end()) return it->second;
     context.make_current();
+    // A user's include directories come before criminowl's library.
+    std::vector<std::filesystem::path> dirs = spec.glsl_dirs;
+    dirs.insert(dirs.end(), library.directories().begin(), library.directories().end());
+    const ShaderLibrary search(std::move(dirs));
     GLuint id = 0;
     if (backend == Backend::Gl) {
-      const ShaderSource src = library.expand(compute_wrapper(spec), "<compute wrapper of " + spec.name + ">");
+      const ShaderSource src = search.expand(compute_wrapper(spec), "<compute wrapper of " + spec.name + ">");
       id = link_program({compile_shader(GL_COMPUTE_SHADER, src, spec.name)}, spec.name + " (gl)");
     } else {
-      const ShaderSource vs = library.expand(fullscreen_vertex_shader(), "<full-screen triangle>");
-      const ShaderSource fs = library.expand(fragment_wrapper(spec), "<fragment wrapper of " + spec.name + ">");
+      const ShaderSource vs = search.expand(fullscreen_vertex_shader(), "<full-screen triangle>");
+      const ShaderSource fs = search.expand(fragment_wrapper(spec), "<fragment wrapper of " + spec.name + ">");
       id = link_program(
           {compile_shader(GL_VERTEX_SHADER, vs, spec.name), compile_shader(GL_FRAGMENT_SHADER, fs, spec.name)},
           spec.name + " (gl-frag)");
@@ -82,7 +115,7 @@ struct GpuRunner::Impl {
     glUseProgram(prog.id());
     glUniform1ui(prog.uniform("uFirst"), 0u);
     std::vector<uint32_t> words(batch * size_t(in_n));
-    std::vector<float> results(batch * size_t(out_n));
+    std::vector<uint32_t> results(batch * size_t(out_n));
     for (size_t first = 0; first < inputs.size(); first += batch) {
       const size_t count = std::min(batch, inputs.size() - first);
       for (size_t i = 0; i < count; ++i) {
@@ -96,7 +129,8 @@ struct GpuRunner::Impl {
       glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
       glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffers[1]);
       glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(count * size_t(out_n) * 4), results.data());
-      for (size_t i = 0; i < count * size_t(out_n); ++i) out[first * size_t(out_n) + i] = results[i];
+      for (size_t i = 0; i < count * size_t(out_n); ++i)
+        out[first * size_t(out_n) + i] = from_word(results[i], spec.result.kind);
     }
     glDeleteBuffers(2, buffers);
     check_gl(spec.name + " (gl)");
@@ -122,12 +156,18 @@ struct GpuRunner::Impl {
     glBindTexture(GL_TEXTURE_2D, target);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, max_rows, 0, GL_RGBA, GL_FLOAT, nullptr);
+    const bool words = spec.result.kind != ScalarKind::Float;
+    if (words) {
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32UI, width, max_rows, 0, GL_RGBA_INTEGER, GL_UNSIGNED_INT, nullptr);
+    } else {
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, max_rows, 0, GL_RGBA, GL_FLOAT, nullptr);
+    }
     glGenFramebuffers(1, &fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target, 0);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw std::runtime_error(spec.name + " (gl-frag): the RGBA32F framebuffer is incomplete");
+      throw std::runtime_error(spec.name + " (gl-frag): the " + (words ? "RGBA32UI" : "RGBA32F") +
+                               " framebuffer is incomplete");
 
     glUseProgram(prog.id());
     for (int t = 0; t < textures; ++t) glUniform1i(prog.uniform(("uInput" + std::to_string(t)).c_str()), t);
@@ -138,7 +178,8 @@ struct GpuRunner::Impl {
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
 
     std::vector<uint32_t> texels(size_t(width) * size_t(max_rows) * 4);
-    std::vector<float> pixels(size_t(width) * size_t(max_rows) * 4);
+    std::vector<float> pixels(words ? 0 : size_t(width) * size_t(max_rows) * 4);
+    std::vector<uint32_t> pixel_words(words ? size_t(width) * size_t(max_rows) * 4 : 0);
     for (size_t first = 0; first < inputs.size(); first += batch) {
       const size_t count = std::min(batch, inputs.size() - first);
       const int rows = int((count + size_t(width) - 1) / size_t(width));
@@ -159,9 +200,16 @@ struct GpuRunner::Impl {
       }
       glViewport(0, 0, width, rows);
       glDrawArrays(GL_TRIANGLES, 0, 3);
-      glReadPixels(0, 0, width, rows, GL_RGBA, GL_FLOAT, pixels.data());
-      for (size_t i = 0; i < count; ++i)
-        for (int c = 0; c < out_n; ++c) out[(first + i) * size_t(out_n) + size_t(c)] = pixels[i * 4 + size_t(c)];
+      if (words) {
+        glReadPixels(0, 0, width, rows, GL_RGBA_INTEGER, GL_UNSIGNED_INT, pixel_words.data());
+        for (size_t i = 0; i < count; ++i)
+          for (int c = 0; c < out_n; ++c)
+            out[(first + i) * size_t(out_n) + size_t(c)] = from_word(pixel_words[i * 4 + size_t(c)], spec.result.kind);
+      } else {
+        glReadPixels(0, 0, width, rows, GL_RGBA, GL_FLOAT, pixels.data());
+        for (size_t i = 0; i < count; ++i)
+          for (int c = 0; c < out_n; ++c) out[(first + i) * size_t(out_n) + size_t(c)] = pixels[i * 4 + size_t(c)];
+      }
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glDeleteFramebuffers(1, &fbo);

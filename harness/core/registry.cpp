@@ -1,13 +1,19 @@
 #include "harness/core/registry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include "harness/io/parse_number.hpp"
 
 namespace criminowl::harness {
 
 std::string ValueType::glsl() const {
-  if (components == 1) return kind == ScalarKind::Float ? "float" : "int";
-  return std::string(kind == ScalarKind::Float ? "vec" : "ivec") + std::to_string(components);
+  static const char* const scalar[] = {"float", "int", "uint"};
+  static const char* const vector[] = {"vec", "ivec", "uvec"};
+  const size_t k = size_t(kind);
+  if (components == 1) return scalar[k];
+  return vector[k] + std::to_string(components);
 }
 
 bool Tolerance::accepts(double ulp_error, double abs_error, double rel_error) const {
@@ -31,6 +37,42 @@ std::string Tolerance::describe() const {
   }
   const std::string text = out.str();
   return text.empty() ? "exact" : text;
+}
+
+Tolerance parse_tolerance(const std::string& text) {
+  auto fail = [&](const std::string& what) {
+    throw std::invalid_argument("tolerance \"" + text + "\": " + what +
+                                " (expected ulp:N, abs:X or rel:X, or several joined by commas)");
+  };
+  Tolerance t;
+  t.reason = "given as " + text;
+  std::string seen;
+  if (text.empty()) fail("empty");
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = std::min(text.find(',', start), text.size());
+    std::string part = text.substr(start, comma - start);
+    const size_t first = part.find_first_not_of(" \t"), last = part.find_last_not_of(" \t");
+    part = first == std::string::npos ? "" : part.substr(first, last - first + 1);
+    const size_t colon = part.find(':');
+    if (part.empty()) fail("an empty part");
+    if (colon == std::string::npos) fail("\"" + part + "\" has no ':'");
+    const std::string kind = part.substr(0, colon), value = part.substr(colon + 1);
+    double v = 0;
+    try {
+      v = parse_number<double>(value);
+    } catch (const NumberError& e) {
+      fail("\"" + part + "\": " + e.what());
+    }
+    if (!(v >= 0)) fail("\"" + part + "\": a bound must be 0 or more");
+    double* slot = kind == "ulp" ? &t.ulp : kind == "abs" ? &t.abs : kind == "rel" ? &t.rel : nullptr;
+    if (!slot) fail("\"" + kind + "\" is not ulp, abs or rel");
+    if (seen.find("," + kind + ",") != std::string::npos) fail("\"" + kind + "\" is given twice");
+    seen += "," + kind + ",";
+    *slot = v;
+    start = comma + 1;
+  }
+  return t;
 }
 
 FunctionSpec& FunctionSpec::domain(std::vector<Range> ranges) {
@@ -110,11 +152,11 @@ void FunctionSpec::validate() const {
   auto fail = [this](const std::string& what) { throw std::invalid_argument("function \"" + name + "\": " + what); };
   if (name.empty()) throw std::invalid_argument("a function needs a name");
   if (glsl_include.empty()) fail("no GLSL file");
-  if (!cpu32 || !cpu64) fail("no C++ mirror");
+  if (bool(cpu32) != bool(cpu64)) fail("a mirror needs both its float and its double instantiation");
   if (args.empty()) fail("no arguments");
   if (result.components < 1 || result.components > 4) fail("result must have 1 to 4 components");
   const int n = input_components();
-  if (int(input_domain.ranges.size()) != n)
+  if (has_mirror() && int(input_domain.ranges.size()) != n)
     fail("domain has " + std::to_string(input_domain.ranges.size()) + " ranges for " + std::to_string(n) +
          " argument components");
   for (size_t i = 0; i < input_domain.ranges.size(); ++i) {

@@ -1,7 +1,8 @@
 // criminowl harness: the function registry. One table drives everything.
 //
 // A function is registered once: its name, the GLSL file that defines it, its signature (written
-// as a C++ function type in GLSL terms: float, int, glm::vec2..4, glm::ivec2..4), the C++ mirror as
+// as a C++ function type in GLSL terms: float, int, unsigned, glm::vec2..4, glm::ivec2..4,
+// glm::uvec2..4), the C++ mirror as
 // one generic callable that the registry instantiates for float and for double, the input domain
 // (ranges per argument component, an optional canonicalizer, the named extreme inputs), the result
 // range it documents, and its tolerance with the reason. From that entry the harness generates the
@@ -19,6 +20,7 @@
 #include <glm/glm.hpp>
 
 #include <cstddef>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <optional>
@@ -31,13 +33,14 @@
 
 namespace criminowl::harness {
 
-enum class ScalarKind { Float, Int };
+enum class ScalarKind { Float, Int, Uint };
 
-// A GLSL value type: float, int, vecN, ivecN.
+// A GLSL value type: float, int, uint, vecN, ivecN, uvecN.
 struct ValueType {
   ScalarKind kind = ScalarKind::Float;
   int components = 1;
-  std::string glsl() const;  // "float", "vec3", "ivec2", ...
+  std::string glsl() const;  // "float", "vec3", "ivec2", "uint", ...
+  bool operator==(const ValueType& other) const { return kind == other.kind && components == other.components; }
 };
 
 struct Arg {
@@ -92,13 +95,18 @@ struct Tolerance {
   std::string describe() const;  // "abs 2e-06" or "4 ulp | abs 1e-06"
 };
 
+// A tolerance from its text: "ulp:N", "abs:X" or "rel:X", or several joined by commas ("ulp:4,abs:1e-6");
+// a sample passes when any one holds. Throws std::invalid_argument naming the part that is wrong.
+// The reason recorded is "given as <text>".
+Tolerance parse_tolerance(const std::string& text);
+
 // Evaluates one sample: `in` holds the argument components, `out` receives the result components.
 using Cpu32Fn = std::function<void(const float* in, float* out)>;
 using Cpu64Fn = std::function<void(const double* in, double* out)>;
 
 struct FunctionSpec {
   std::string name;          // registry name, also the GLSL function called
-  std::string glsl_include;  // "criminowl/pattern/eye.glsl"
+  std::string glsl_include;  // "criminowl/pattern/eye.glsl", or a user's file by its path
   std::string glsl_call;     // the GLSL function name when it differs from `name` (overloads)
   std::string summary;       // one line for `eval --list`
   std::vector<Arg> args;
@@ -111,6 +119,8 @@ struct FunctionSpec {
   // The first argument is a position whose precision at large magnitudes `check` measures
   // (harness/core/precision.hpp): set for the noise, whose users need to know where float stops.
   bool sweep_magnitude = false;
+  // Searched for the GLSL's #includes before criminowl's library (a user's include directories).
+  std::vector<std::filesystem::path> glsl_dirs;
 
   // Builder-style setters, so a registration reads as one expression.
   FunctionSpec& domain(std::vector<Range> ranges);
@@ -131,6 +141,9 @@ struct FunctionSpec {
   std::vector<ScalarKind> input_kinds() const;
   int output_components() const { return result.components; }
   const std::string& glsl_function() const { return glsl_call.empty() ? name : glsl_call; }
+  // A user's function read from its GLSL alone has no mirror: it runs on the GPU backends only,
+  // against expected values (check_expected).
+  bool has_mirror() const { return bool(cpu64) && bool(cpu32); }
 
   // Throws std::invalid_argument naming what is inconsistent (domain size, missing callable...).
   void validate() const;
@@ -182,6 +195,11 @@ struct glsl_traits<int> {
   static constexpr ScalarKind kind = ScalarKind::Int;
   static constexpr int n = 1;
 };
+template <>
+struct glsl_traits<unsigned> {
+  static constexpr ScalarKind kind = ScalarKind::Uint;
+  static constexpr int n = 1;
+};
 template <int N>
 struct glsl_traits<glm::vec<N, float, glm::defaultp>> {
   static constexpr ScalarKind kind = ScalarKind::Float;
@@ -190,6 +208,11 @@ struct glsl_traits<glm::vec<N, float, glm::defaultp>> {
 template <int N>
 struct glsl_traits<glm::vec<N, int, glm::defaultp>> {
   static constexpr ScalarKind kind = ScalarKind::Int;
+  static constexpr int n = N;
+};
+template <int N>
+struct glsl_traits<glm::vec<N, unsigned, glm::defaultp>> {
+  static constexpr ScalarKind kind = ScalarKind::Uint;
   static constexpr int n = N;
 };
 

@@ -98,12 +98,13 @@ ShaderSource ShaderLibrary::load(const std::string& include_path) const {
 ShaderSource ShaderLibrary::expand(const std::string& root_text, const std::string& root_name) const {
   ShaderSource out;
   std::vector<std::string> stack;
-  expand_into(root_text, root_name, out, stack);
+  std::vector<fs::path> seen;
+  expand_into(root_text, root_name, fs::path(), out, stack, seen);
   return out;
 }
 
-void ShaderLibrary::expand_into(const std::string& text, const std::string& name, ShaderSource& out,
-                                std::vector<std::string>& stack) const {
+void ShaderLibrary::expand_into(const std::string& text, const std::string& name, const fs::path& dir,
+                                ShaderSource& out, std::vector<std::string>& stack, std::vector<fs::path>& seen) const {
   static const std::regex include_re(R"re(^\s*#\s*include\s+"([^"]+)"\s*(//.*)?$)re");
   static const std::regex bad_include_re(R"(^\s*#\s*include\b.*$)");
   static const std::regex version_re(R"(^\s*#\s*version\b.*$)");
@@ -123,19 +124,27 @@ void ShaderLibrary::expand_into(const std::string& text, const std::string& name
     std::smatch match;
     if (std::regex_match(line, match, include_re)) {
       const std::string child = match[1].str();
-      for (const auto& open : stack)
-        if (open == child)
-          throw ShaderError(name + ":" + std::to_string(number) + ": #include \"" + child + "\" is circular");
-      bool seen = false;
-      for (const auto& file : out.files) seen = seen || file == child;
-      if (!seen) {
-        fs::path path;
+      // A file's own directory first (a user's files include each other by relative path), then
+      // the search directories.
+      fs::path path;
+      std::error_code ec;
+      if (!dir.empty() && fs::is_regular_file(dir / child, ec)) {
+        path = dir / child;
+      } else {
         try {
           path = resolve(child);
         } catch (const ShaderError& e) {
           throw ShaderError(name + ":" + std::to_string(number) + ": " + e.what());
         }
-        expand_into(read_file(path), child, out, stack);
+      }
+      const fs::path key = fs::weakly_canonical(path, ec);
+      if (std::find(seen.begin(), seen.end(), key) != seen.end())
+        throw ShaderError(name + ":" + std::to_string(number) + ": #include \"" + child + "\" is circular");
+      if (std::find(out.resolved.begin(), out.resolved.end(), key) == out.resolved.end()) {
+        out.resolved.push_back(key);
+        seen.push_back(key);
+        expand_into(read_file(path), child, path.parent_path(), out, stack, seen);
+        seen.pop_back();
       }
       out.text += "#line " + std::to_string(number + 1) + " " + std::to_string(index) + "\n";
       continue;
@@ -143,8 +152,12 @@ void ShaderLibrary::expand_into(const std::string& text, const std::string& name
     if (std::regex_match(line, bad_include_re))
       throw ShaderError(name + ":" + std::to_string(number) +
                         ": malformed #include (expected #include \"topic/name.glsl\")");
-    if (!root && std::regex_match(line, version_re))
-      throw ShaderError(name + ":" + std::to_string(number) + ": an included file must not have a #version line");
+    if (!root && std::regex_match(line, version_re)) {
+      // A user's function file may carry its own #version: the wrapper's is the one that counts
+      // (only the first line of a shader may be one), so the line is kept empty.
+      out.text += '\n';
+      continue;
+    }
     out.text += line;
     out.text += '\n';
     if (root && number == 1 && std::regex_match(line, version_re))

@@ -1,8 +1,10 @@
 // criminowl harness: GLSL sources with #include, compiled and linked with errors that name the
 // original file and line.
 //
-// `#include "criminowl/<topic>/<name>.glsl"` is resolved against the search directories (the
-// configured glsl/ of this checkout, then $CRIMINOWL_GLSL_PATH, then any the caller adds). Each file
+// `#include "criminowl/<topic>/<name>.glsl"` is resolved against the including file's own
+// directory, then the search directories (the configured glsl/ of this checkout, then
+// $CRIMINOWL_GLSL_PATH, then any the caller adds); an absolute path names itself. An included
+// file's #version line is dropped (the wrapper's comes first). Each file
 // is pasted once per program (the files also carry lygia-style FNC_ guards for other loaders), and
 // every file gets its own GLSL source-string number through `#line`, so the driver's log can be
 // mapped back from "3:20(9)" to "criminowl/pattern/eye.glsl:20(9)".
@@ -25,7 +27,8 @@ struct ShaderError : std::runtime_error {
 // A shader's text after #include expansion, with the table of files its #line numbers refer to.
 struct ShaderSource {
   std::string text;
-  std::vector<std::string> files;  // index = GLSL source-string number
+  std::vector<std::string> files;               // index = GLSL source-string number
+  std::vector<std::filesystem::path> resolved;  // the included files read, each once
 
   // Rewrites a compiler log (Mesa "N:L(C):", glslang "ERROR: N:L:", NVIDIA "N(L) :") so each
   // location names the file instead of the source-string number.
@@ -50,8 +53,8 @@ class ShaderLibrary {
   ShaderSource load(const std::string& include_path) const;
 
  private:
-  void expand_into(const std::string& text, const std::string& name, ShaderSource& out,
-                   std::vector<std::string>& stack) const;
+  void expand_into(const std::string& text, const std::string& name, const std::filesystem::path& dir,
+                   ShaderSource& out, std::vector<std::string>& stack, std::vector<std::filesystem::path>& seen) const;
   std::vector<std::filesystem::path> dirs_;
 };
 

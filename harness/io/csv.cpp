@@ -74,6 +74,15 @@ float parse_float(const CsvField& field) {
 
 int parse_int(const CsvField& field) { return to_int(parse_double(field), field); }
 
+uint32_t parse_uint(const CsvField& field) {
+  const double value = parse_double(field);
+  if (!std::isfinite(value) || value != std::trunc(value))
+    fail_field(field, in_quotes(field.text) + " is not an integer");
+  if (value < 0 || value > double(std::numeric_limits<uint32_t>::max()))
+    fail_field(field, std::string(field.text) + " is out of uint range (32 bits)");
+  return static_cast<uint32_t>(value);
+}
+
 float to_float(double value, const CsvField& where) {
   try {
     return narrow_to_float(value, where.text);

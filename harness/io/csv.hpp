@@ -15,6 +15,7 @@
 // half-written file behind.
 #pragma once
 
+#include <cstdint>
 #include <iosfwd>
 #include <stdexcept>
 #include <string>
@@ -42,6 +43,8 @@ double parse_double(const CsvField& field);
 float parse_float(const CsvField& field);
 // The field as an int32; throws CsvError unless it is an integer within int32.
 int parse_int(const CsvField& field);
+// The field as a uint32; throws CsvError unless it is an integer within [0, 2^32 - 1].
+uint32_t parse_uint(const CsvField& field);
 
 // A double (read from `where`) rounded to float (narrow_to_float); throws CsvError when it is
 // finite but rounds past FLT_MAX.

@@ -9,6 +9,9 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(glfw3 REQUIRED)
+# glslang (the Khronos reference GLSL front end) reads the signatures of a user's GLSL functions.
+# Debian ships it as static, position-independent archives whose CMake config needs Threads first.
+find_package(glslang REQUIRED)
 
 if(CRIMINOWL_SHARED)
   set(CRIMINOWL_LIBRARY_TYPE SHARED)
@@ -57,7 +60,13 @@ target_include_directories(criminowl_harness PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/criminowl>)
 target_link_libraries(criminowl_harness
   PUBLIC criminowl::mirror criminowl::cpu_reference PkgConfig::EPOXY Threads::Threads nlohmann_json::nlohmann_json
-  PRIVATE glfw PkgConfig::OIIO ${CMAKE_DL_LIBS} criminowl_options)
+  PRIVATE glfw PkgConfig::OIIO glslang::glslang glslang::glslang-default-resource-limits ${CMAKE_DL_LIBS}
+  criminowl_options)
+# glslang's symbols are not exported from the harness library (it links glslang's archives), so that a
+# program with a glslang of its own does not see two.
+if(CRIMINOWL_SHARED AND NOT APPLE)
+  target_link_options(criminowl_harness PRIVATE "LINKER:--exclude-libs,ALL")
+endif()
 
 # The build tree's share/criminowl/glsl: a link to the source's glsl/, found beside the harness
 # library exactly as an install's <prefix>/share/criminowl/glsl is found from <prefix>/lib.
@@ -66,3 +75,13 @@ file(CREATE_LINK ${PROJECT_SOURCE_DIR}/glsl ${PROJECT_BINARY_DIR}/share/criminow
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/tests/data/hdri ${PROJECT_BINARY_DIR}/share/criminowl/hdri SYMBOLIC)
 
 find_program(GLSLANG_VALIDATOR glslangValidator)
+
+# criminowl::check_main: main() for a user's shader checks (harness/check_main/check_main.hpp; the
+# CMake helper criminowl_add_shader_check in criminowlShaderCheck.cmake). Static, so that the user's
+# executable carries it; CLI11 is header-only and build-time only, so the export does not name it.
+find_package(CLI11 REQUIRED)
+add_library(criminowl_check_main STATIC ${PROJECT_SOURCE_DIR}/harness/check_main/check_main.cpp)
+add_library(criminowl::check_main ALIAS criminowl_check_main)
+set_target_properties(criminowl_check_main PROPERTIES EXPORT_NAME check_main)
+target_link_libraries(criminowl_check_main
+  PUBLIC criminowl::harness PRIVATE $<BUILD_INTERFACE:CLI11::CLI11> $<BUILD_INTERFACE:criminowl_options>)

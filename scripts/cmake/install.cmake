@@ -1,5 +1,6 @@
 # cmake --install: the mirror's headers, the GLSL library (share/criminowl/glsl), the harness
-# libraries and headers, the criminowl CLI, the two CC0 test HDRIs (share/criminowl/hdri, for the
+# libraries and headers (with criminowl::check_main and its CMake helper criminowl_add_shader_check),
+# the criminowl CLI, the two CC0 test HDRIs (share/criminowl/hdri, for the
 # demo), and the package config: find_package(criminowl [VERSION] [COMPONENTS mirror harness]).
 # Nothing installed names the source or the build tree: the config finds itself through
 # PACKAGE_PREFIX_DIR, the binaries their libraries through $ORIGIN, and the libraries the GLSL
@@ -19,9 +20,12 @@ if(CRIMINOWL_BUILD_HARNESS)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/cpu_reference DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/criminowl
     COMPONENT harness FILES_MATCHING PATTERN "*.hpp")
   install(FILES ${PROJECT_SOURCE_DIR}/harness/harness.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/criminowl COMPONENT harness)
-  install(TARGETS criminowl_cpu_reference criminowl_harness EXPORT criminowl-harness-targets COMPONENT harness
-    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(TARGETS criminowl_cpu_reference criminowl_harness criminowl_check_main EXPORT criminowl-harness-targets
+    COMPONENT harness LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(EXPORT criminowl-harness-targets NAMESPACE criminowl:: DESTINATION ${CRIMINOWL_CMAKE_DIR} COMPONENT harness)
+  # criminowl_add_shader_check(), included by criminowlConfig.cmake with the harness component.
+  install(FILES ${PROJECT_SOURCE_DIR}/scripts/cmake/criminowlShaderCheck.cmake DESTINATION ${CRIMINOWL_CMAKE_DIR}
+    COMPONENT harness)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/tests/data/hdri/ DESTINATION ${CMAKE_INSTALL_DATADIR}/criminowl/hdri
     COMPONENT harness FILES_MATCHING PATTERN "*.exr" PATTERN "*.md")
   if(CRIMINOWL_BUILD_CLI)
@@ -53,4 +57,9 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS OFF)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
   "libglm-dev (>= 0.9.9), libepoxy-dev, libegl1, libegl-mesa0, libgl1-mesa-dri, libopenimageio2.4, libglfw3, nlohmann-json3-dev")
+# The Python module is built for one interpreter ABI (and needs numpy at run time).
+if(TARGET criminowl_python)
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), "
+    "python3 (<< ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}.999), python3-numpy")
+endif()
 include(CPack)

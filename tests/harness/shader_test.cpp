@@ -78,8 +78,16 @@ TEST_CASE("shader: a missing, circular or malformed include names the file and l
                     Catch::Contains("loop_b.glsl:2") && Catch::Contains("circular"));
   CHECK_THROWS_WITH(library.expand("#version 450\n#include <angle.glsl>\n", "root"),
                     Catch::Contains("root:2") && Catch::Contains("malformed"));
-  CHECK_THROWS_WITH(library.expand("#version 450\n#include \"versioned.glsl\"\n", "root"),
-                    Catch::Contains("versioned.glsl:1") && Catch::Contains("#version"));
+}
+
+TEST_CASE("shader: an included file's #version line is dropped, its line numbers kept", "[harness][shader]") {
+  TempGlsl dir;
+  dir.write("versioned.glsl", "#version 450 core\nfloat f(float x) { return x; }\n");
+  ShaderLibrary library({dir.root});
+  const ShaderSource src = library.expand("#version 450\n#include \"versioned.glsl\"\n", "root");
+  // The root's #version stays the only one, and f is still line 2 of source string 1.
+  CHECK(src.text.find("#version") == src.text.rfind("#version"));
+  CHECK(src.text.find("#line 1 1\n\nfloat f(float x)") != std::string::npos);
 }
 
 TEST_CASE("shader: logs of Mesa, glslang and NVIDIA are mapped to file names", "[harness][shader]") {
