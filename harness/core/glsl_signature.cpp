@@ -99,7 +99,7 @@ class FunctionCollector : public glslang::TIntermTraverser {
     f.name = mangled.substr(0, mangled.find('('));
     const glslang::TSourceLoc& loc = node->getLoc();
     f.file = loc.string >= 0 && size_t(loc.string) < source_.files.size() ? source_.files[size_t(loc.string)]
-                                                                           : "source " + std::to_string(loc.string);
+                                                                          : "source " + std::to_string(loc.string);
     // glslang places a definition where its header ends (the line of its last parameter).
     f.line = loc.line;
     f.result_type = spelling(node->getType());
@@ -246,10 +246,11 @@ const GlslFunction& select_glsl_function(const std::vector<GlslFunction>& functi
     throw std::invalid_argument(what + ": no overload of \"" + name + "\" has the signature \"" + signature +
                                 "\" (there are " + list(named) + ")");
   if (chosen.size() > 1)
-    throw std::invalid_argument(what + ": \"" + name + "\" is overloaded (" + list(chosen) +
-                                "): choose one by its signature (--signature on the command line, signature= in Python), "
-                                "for example \"" +
-                                chosen.front()->signature() + "\"");
+    throw std::invalid_argument(
+        what + ": \"" + name + "\" is overloaded (" + list(chosen) +
+        "): choose one by its signature (--signature on the command line, signature= in Python), "
+        "for example \"" +
+        chosen.front()->signature() + "\"");
   const GlslFunction& f = *chosen.front();
   const std::string where = f.file + ":" + std::to_string(f.line);
   if (!f.result)

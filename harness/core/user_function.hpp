@@ -20,9 +20,9 @@
 namespace criminowl::harness {
 
 struct UserSource {
-  std::filesystem::path file;                      // the GLSL file that defines the function
-  std::string function;                            // its name
-  std::string signature;                           // "float(vec3,float)" when the name is overloaded
+  std::filesystem::path file;                       // the GLSL file that defines the function
+  std::string function;                             // its name
+  std::string signature;                            // "float(vec3,float)" when the name is overloaded
   std::vector<std::filesystem::path> include_dirs;  // searched for its #includes, before criminowl's
 };
 

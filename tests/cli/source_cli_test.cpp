@@ -85,7 +85,8 @@ TEST_CASE("check --source --expected: passes within the tolerance, fails naming 
 
   // Row 1234 of the data is physical line 1234 + 3 (the comment and the header come first).
   dir.write("wrong.csv", expected_csv(2000, 1234));
-  const Run fail = run_cli(dir, "check --source user.glsl -f blend -e wrong.csv -t ulp:2,abs:1e-5 -b gl --csv table.csv");
+  const Run fail =
+      run_cli(dir, "check --source user.glsl -f blend -e wrong.csv -t ulp:2,abs:1e-5 -b gl --csv table.csv");
   INFO(fail.out << fail.err);
   CHECK(fail.code == 1);
   CHECK_THAT(fail.out, Contains("FAIL"));

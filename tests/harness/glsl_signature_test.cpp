@@ -71,8 +71,8 @@ TEST_CASE("signature: parameter names, types and qualifiers come from the declar
   CHECK(spec.args[4].type == ValueType{ScalarKind::Uint, 4});
   CHECK(spec.args[5].type == ValueType{ScalarKind::Int, 2});
   CHECK(spec.result == ValueType{ScalarKind::Float, 1});
-  CHECK(spec.input_columns() == std::vector<std::string>{"p.x", "p.y", "p.z", "k", "n", "u", "w.x", "w.y", "w.z",
-                                                         "w.w", "cell.x", "cell.y"});
+  CHECK(spec.input_columns() ==
+        std::vector<std::string>{"p.x", "p.y", "p.z", "k", "n", "u", "w.x", "w.y", "w.z", "w.w", "cell.x", "cell.y"});
   CHECK(spec.output_columns() == std::vector<std::string>{"out"});
   CHECK_FALSE(spec.has_mirror());
   CHECK(spec.glsl_include == fs::weakly_canonical(file).string());
@@ -130,7 +130,8 @@ TEST_CASE("signature: each unsupported parameter or result is refused by name", 
                               "void returnsNothing(float x) {}\n"
                               "mat2 returnsMatrix(float x) { return mat2(x); }\n"
                               "float takesNothing() { return 1.0; }\n");
-  CHECK_THAT(load_error(file, "withOut"), Contains("bad.glsl:3: parameter \"y\" of withOut (float) is an out parameter"));
+  CHECK_THAT(load_error(file, "withOut"),
+             Contains("bad.glsl:3: parameter \"y\" of withOut (float) is an out parameter"));
   CHECK_THAT(load_error(file, "withInout"), Contains("parameter \"q\" of withInout (vec2) is an inout parameter"));
   CHECK_THAT(load_error(file, "withArray"), Contains("parameter \"weights\" of withArray (float[3]) is an array"));
   CHECK_THAT(load_error(file, "withStruct"), Contains("parameter \"light\" of withStruct (Light) is a struct"));
