@@ -1,9 +1,10 @@
-# Benchmarks: bench/ is the last layer (it may use everything; nothing uses it). Three executables,
+# Benchmarks: bench/ is the last layer (it may use everything; nothing uses it). Four executables,
 # named like the CLI: criminowl-bench (the driver: every section, CSVs, summary.md, run.json),
-# criminowl-bench-check-speed (how long `criminowl check` takes) and criminowl-bench-cpu (the
-# mirror's throughput, Google Benchmark with its own flags). They stay apart because each has its
-# own options and output (a results folder; a text table; Google Benchmark's report and flags),
-# and criminowl-bench-cpu is compiled whole at -O3 -march=native.
+# criminowl-bench-check-speed (how long `criminowl check` takes), criminowl-bench-cpu (the
+# mirror's throughput, Google Benchmark with its own flags) and criminowl-bench-soak (long runs in
+# one process: memory and GL objects). They stay apart because each has its own options and output
+# (a results folder; a text table; Google Benchmark's report and flags; soak.csv and soak.md), and
+# criminowl-bench-cpu is compiled whole at -O3 -march=native.
 find_package(benchmark REQUIRED)
 find_package(CLI11 REQUIRED)
 
@@ -22,9 +23,17 @@ endif()
 # criminowl-bench: the speed/accuracy driver (bench/main.cpp). The CPU micro-benchmarks are built
 # like criminowl-bench-cpu, at -O3 for this CPU; the rest at the project's flags. It needs no source
 # tree: the studio HDRI is looked for beside the GLSL library (bench/main.cpp).
+# What criminowl-bench and criminowl-bench-soak share: the device, the results folder's rules,
+# the number formatting (bench.hpp, results_folder.hpp).
+set(CRIMINOWL_BENCH_SUPPORT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/common.cpp ${CMAKE_CURRENT_SOURCE_DIR}/device.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/results_folder.cpp)
+add_library(criminowl_bench_support OBJECT ${CRIMINOWL_BENCH_SUPPORT_SOURCES})
+target_include_directories(criminowl_bench_support PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(criminowl_bench_support PRIVATE criminowl_harness nlohmann_json::nlohmann_json criminowl_options)
 file(GLOB CRIMINOWL_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM CRIMINOWL_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/check_speed.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cpu_throughput.cpp)
-add_executable(criminowl-bench ${CRIMINOWL_BENCH_SOURCES})
+list(REMOVE_ITEM CRIMINOWL_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/check_speed.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cpu_throughput.cpp
+  ${CRIMINOWL_BENCH_SUPPORT_SOURCES})
+add_executable(criminowl-bench ${CRIMINOWL_BENCH_SOURCES} $<TARGET_OBJECTS:criminowl_bench_support>)
 target_include_directories(criminowl-bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(criminowl-bench PRIVATE criminowl_harness criminowl_cpu_reference benchmark::benchmark
   CLI11::CLI11 nlohmann_json::nlohmann_json criminowl_options)
@@ -36,13 +45,20 @@ add_executable(criminowl-bench-check-speed check_speed.cpp)
 target_include_directories(criminowl-bench-check-speed PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(criminowl-bench-check-speed PRIVATE criminowl_harness CLI11::CLI11 criminowl_options)
 
+# criminowl-bench-soak: 1000 checks, 100 renders and 100 IBL builds in one process, the resident set
+# and the live GL objects sampled as they go (bench/soak/soak.cpp).
+add_executable(criminowl-bench-soak soak/soak.cpp $<TARGET_OBJECTS:criminowl_bench_support>)
+target_include_directories(criminowl-bench-soak PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(criminowl-bench-soak PRIVATE criminowl_harness CLI11::CLI11 nlohmann_json::nlohmann_json
+  criminowl_options)
+
 if(CRIMINOWL_BUILD_TESTS)
-  # Bad usage: exit 2 naming the option, --help exit 0, for all three; and a quick run refused a
+  # Bad usage: exit 2 naming the option, --help exit 0, for all four; and a quick run refused a
   # full run's folder. Neither makes a GL context (both fail, or stop, before one is needed).
   add_test(NAME "bench: bad options exit 2 naming the option, --help exits 0"
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:criminowl-bench>
       -DCHECK_SPEED=$<TARGET_FILE:criminowl-bench-check-speed> -DCPU=$<TARGET_FILE:criminowl-bench-cpu>
-      -DWORK=${PROJECT_BINARY_DIR}/bench-usage -P ${CMAKE_CURRENT_SOURCE_DIR}/usage_test.cmake)
+      -DSOAK=$<TARGET_FILE:criminowl-bench-soak> -DWORK=${PROJECT_BINARY_DIR}/bench-usage -P ${CMAKE_CURRENT_SOURCE_DIR}/usage_test.cmake)
   add_test(NAME "bench: criminowl-bench --quick refuses a full run's folder"
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:criminowl-bench>
       -DFULL_SUMMARY=${CMAKE_CURRENT_SOURCE_DIR}/results/llvmpipe-llvm15/summary.md
@@ -61,6 +77,11 @@ if(CRIMINOWL_BUILD_TESTS)
   # The quick modes run in CI so the benchmarks cannot rot; their figures are not asserted.
   add_test(NAME "bench: check-speed --quick runs" COMMAND criminowl-bench-check-speed --quick)
   set_tests_properties("bench: check-speed --quick runs" PROPERTIES LABELS "bench;gpu")
+  # The soak's quick mode (50 checks, 10 renders, 5 IBL builds): it exits 1 when the resident set grows
+  # past its bound or a GL object outlives its phase, so this test holds the bounds, not only the run.
+  add_test(NAME "bench: criminowl-bench-soak --quick holds its bounds"
+    COMMAND criminowl-bench-soak --quick --out ${PROJECT_BINARY_DIR}/bench-soak)
+  set_tests_properties("bench: criminowl-bench-soak --quick holds its bounds" PROPERTIES LABELS "bench;gpu" TIMEOUT 300)
   # The driver's quick mode (every section, small sizes) from a folder of the build tree without
   # --out: its default folder is there, and the source tree's bench/results is left as it was; then
   # the plots from its CSVs (python3 and matplotlib come with scripts/setup.sh: missing, they fail).
@@ -68,4 +89,8 @@ if(CRIMINOWL_BUILD_TESTS)
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:criminowl-bench> -DPLOT=${CMAKE_CURRENT_SOURCE_DIR}/plot.py
       -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${PROJECT_BINARY_DIR}/bench-quick -P ${CMAKE_CURRENT_SOURCE_DIR}/quick_test.cmake)
   set_tests_properties("bench: criminowl-bench --quick and plot.py run" PROPERTIES LABELS "bench;gpu" TIMEOUT 300)
+endif()
+
+if(CRIMINOWL_SANITIZE)
+  criminowl_sanitize_tests()
 endif()

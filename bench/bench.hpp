@@ -34,6 +34,9 @@ struct Device {
   std::string slug;  // results folder name: "llvmpipe-llvm15", "nvidia-geforce-rtx-4090"
 };
 
+// The current context's renderer and this machine's CPU (bench/device.cpp).
+Device detect_device(const harness::GlContext& gl);
+
 // "<renderer> | <GL version> | <CPU> (<n> threads)": the device line of each CSV and of the progress.
 std::string device_line(const Device& d);
 

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -28,6 +29,19 @@ inline CLI::Validator count_in(std::uint64_t lo, std::uint64_t hi) {
         return v < lo || v > hi ? expected : std::string();
       },
       range);
+}
+
+// A results folder: a path that is a directory or nothing yet (the run makes it).
+inline CLI::Validator results_folder() {
+  return CLI::Validator(
+      [](std::string& dir) -> std::string {
+        if (dir.empty()) return "expected a directory, got an empty path";
+        std::error_code ec;
+        return std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)
+                   ? dir + " exists and is not a directory"
+                   : std::string();
+      },
+      "DIR");
 }
 
 // Reports a bad usage on stderr, "<program>: error: <message> (see <program> --help)"; returns 2.

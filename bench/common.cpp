@@ -131,10 +131,6 @@ const harness::MorphMesh& owl_rest_mesh(bool quick) {
   return mesh;
 }
 
-std::string device_line(const Device& d) {
-  return d.renderer + " | " + d.gl_version + " | " + d.cpu + " (" + std::to_string(d.cores) + " threads)";
-}
-
 std::string mib(double bytes) { return fixed(bytes / (1024.0 * 1024.0), 2); }
 
 }  // namespace criminowl::bench

@@ -6,11 +6,8 @@
 // "criminowl-bench: error: ..." otherwise (a bad option before any work; a failed section leaves
 // the folder as it was).
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <thread>
 
 #include "bench/bench.hpp"
 #include "bench/command_line.hpp"
@@ -66,14 +63,6 @@ const CLI::Validator kSection(
     },
     "SECTION");
 
-const CLI::Validator kFolder(
-    [](std::string& dir) -> std::string {
-      if (dir.empty()) return "expected a directory, got an empty path";
-      std::error_code ec;
-      return fs::exists(dir, ec) && !fs::is_directory(dir, ec) ? dir + " exists and is not a directory" : std::string();
-    },
-    "DIR");
-
 // harness/gpu/environment.hpp reads the spec; here only whether a file spec names an existing file.
 const CLI::Validator kEnvironment(
     [](std::string& spec) -> std::string {
@@ -108,7 +97,8 @@ void add_options(CLI::App& app, Options& o) {
       ->allow_extra_args(false)
       ->delimiter(',')
       ->check(kSection);
-  app.add_option("--out", o.out, "Results folder (default: ./criminowl-bench-results/<device-slug>/)")->check(kFolder);
+  app.add_option("--out", o.out, "Results folder (default: ./criminowl-bench-results/<device-slug>/)")
+      ->check(results_folder());
   app.add_option("--repeats", o.repeats, "Timed repetitions after one warm-up (default 5; with --quick 3)")
       ->check(count_in(1, 1000));
   app.add_option("--env", o.env,
@@ -128,53 +118,6 @@ void finish_options(const CLI::App& app, Options& o) {
   } catch (const std::exception& e) {
     throw UsageError(std::string("--env: ") + e.what());
   }
-}
-
-std::string cpu_model() {
-  std::ifstream info("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(info, line)) {
-    if (line.rfind("model name", 0) == 0) {
-      const auto colon = line.find(':');
-      if (colon != std::string::npos) {
-        std::string m = line.substr(colon + 1);
-        m.erase(0, m.find_first_not_of(" \t"));
-        return m;
-      }
-    }
-  }
-  return "unknown CPU";
-}
-
-// "llvmpipe (LLVM 15.0.6, 256 bits)" -> "llvmpipe-llvm15"; "NVIDIA GeForce RTX 4090/PCIe/SSE2" ->
-// "nvidia-geforce-rtx-4090".
-std::string device_slug(const std::string& renderer) {
-  std::string name = renderer.substr(0, renderer.find_first_of("(/"));
-  const auto llvm = renderer.find("LLVM ");
-  if (llvm != std::string::npos) {
-    size_t end = llvm + 5;
-    while (end < renderer.size() && std::isdigit(static_cast<unsigned char>(renderer[end]))) ++end;
-    name += " llvm" + renderer.substr(llvm + 5, end - llvm - 5);
-  }
-  std::string slug;
-  for (char c : name) {
-    if (std::isalnum(static_cast<unsigned char>(c)))
-      slug += char(std::tolower(static_cast<unsigned char>(c)));
-    else if (!slug.empty() && slug.back() != '-')
-      slug += '-';
-  }
-  while (!slug.empty() && slug.back() == '-') slug.pop_back();
-  return slug.empty() ? "unknown-device" : slug;
-}
-
-Device detect_device(const h::GlContext& gl) {
-  Device device;
-  device.renderer = gl.renderer();
-  device.gl_version = gl.version();
-  device.cpu = cpu_model();
-  device.cores = std::max(1u, std::thread::hardware_concurrency());
-  device.slug = device_slug(device.renderer);
-  return device;
 }
 
 int run(const Options& options) {

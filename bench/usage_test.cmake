@@ -2,7 +2,7 @@
 # bad option or value exits 2 with "<program>: error: ..." naming the option (or the stray
 # argument), before any work: no GL context, no results folder; --help prints the usage, exit 0.
 #   cmake -DBENCH=criminowl-bench -DCHECK_SPEED=criminowl-bench-check-speed -DCPU=criminowl-bench-cpu
-#         -DWORK=DIR -P bench/usage_test.cmake
+#         -DSOAK=criminowl-bench-soak -DWORK=DIR -P bench/usage_test.cmake
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 file(WRITE "${WORK}/a-file" "not a directory\n")
@@ -67,6 +67,15 @@ expect_usage_error("${CPU}" ${cpu} "--bogus" --bogus)
 expect_usage_error("${CPU}" ${cpu} "stray" stray)
 expect_usage_error("${CPU}" ${cpu} "--benchmark_bogus" --benchmark_bogus=1)
 expect_help("${CPU}" ${cpu} --quick --benchmark_filter)
+
+set(soak criminowl-bench-soak)
+expect_usage_error("${SOAK}" ${soak} "--bogus" --bogus)
+expect_usage_error("${SOAK}" ${soak} "--checks" --checks 0)
+expect_usage_error("${SOAK}" ${soak} "--renders" --renders -1)
+expect_usage_error("${SOAK}" ${soak} "--ibl" --ibl x)
+expect_usage_error("${SOAK}" ${soak} "--out" --out "${WORK}/a-file")
+expect_usage_error("${SOAK}" ${soak} "--force" --force)
+expect_help("${SOAK}" ${soak} --quick --force --checks --renders --ibl --out "criminowl-bench-results")
 
 if(EXISTS "${WORK}/criminowl-bench-results")
   set(failures "${failures}\n  a bad usage created ${WORK}/criminowl-bench-results")

@@ -30,6 +30,8 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCRIMINOWL_
   -DCRIMINOWL_BUILD_BENCH=OFF -DCRIMINOWL_ASAN_TESTS=ON > build-asan.configure.log 2>&1 || { cat build-asan.configure.log; exit 1; }
 cmake --build build-asan -j "$jobs" --target criminowl_asan_tests
 ctest --test-dir build-asan -L asan --output-on-failure
+stage "fuzzing: each parser's libFuzzer target for 15 s (docs/fuzzing.md)"
+bash scripts/fuzz.sh
 stage "install, move, and build the downstream examples"
 bash scripts/check_install.sh build
 stage "whole suite done"

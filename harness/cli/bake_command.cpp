@@ -1,6 +1,5 @@
 #include "harness/cli/bake_command.hpp"
 
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <chrono>
@@ -228,39 +227,6 @@ void write_bake(std::ostream& out, const BakeArgs& args, const h::BakedVolume& v
 }
 
 }  // namespace
-
-CLI::App* add_bake_command(CLI::App& app, BakeArgs& args) {
-  auto* cmd = app.add_subcommand(
-      "bake",
-      "Bake the owl's wood into 3D textures (albedo + height, height gradient), dense or sparse, and measure it "
-      "against "
-      "live evaluation on the owl's surface.\nWith --out DIR, writes DIR/bake.json (layout, encodings, sizes) and the "
-      "textures as raw little-endian float32 RGBA, x fastest, then y, then z: albedo_height.raw, gradient.raw, and for "
-      "--layout sparse indirection.raw (uint8 RGBA per brick: atlas slot x, y, z, 1 when baked).");
-  cmd->add_option("--res", args.resolution, "Voxels per axis over the owl's rest-pose bounding box")
-      ->capture_default_str()
-      ->check(CLI::Range(2, 2048));
-  cmd->add_option("--format", args.format, "rgba8, rgba16f or rgba32f")->capture_default_str();
-  cmd->add_option("--layout", args.layout, "dense, or sparse: only the 8^3 bricks the surface touches")
-      ->capture_default_str();
-  cmd->add_option("--method", args.method, "slices (the paper's framebuffer bake) or compute (image3D)")
-      ->capture_default_str();
-  cmd->add_option("--out", args.out, "Directory to write the volume to (created; nothing is written on an error)");
-  cmd->add_option("--mesh", args.mesh, "OBJ file or pattern (first file: the rest pose); default the procedural owl");
-  cmd->add_option("--triangles", args.triangles, "Triangle budget of the procedural owl")
-      ->capture_default_str()
-      ->check(CLI::Range(12, 2000000));
-  cmd->add_option("--points", args.points, "Surface points of the accuracy measurement")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 10000000));
-  cmd->add_flag("--no-gradient", args.no_gradient, "Bake albedo + height only");
-  cmd->add_flag("--ao", args.ao, "Also bake the per-vertex ambient occlusion and report its cost");
-  cmd->add_option("--ao-directions", args.ao_directions, "AO directions over the sphere")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 4096));
-  cmd->add_option("--ao-map", args.ao_map, "AO depth-map size")->capture_default_str()->check(CLI::Range(16, 16384));
-  return cmd;
-}
 
 int bake(const BakeArgs& args, std::ostream& out) {
   const BakeChoice choice = check_options(args);

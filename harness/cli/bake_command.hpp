@@ -6,10 +6,6 @@
 #include <iosfwd>
 #include <string>
 
-namespace CLI {
-class App;
-}
-
 namespace criminowl::cli {
 
 struct BakeArgs {
@@ -27,7 +23,6 @@ struct BakeArgs {
   int ao_map = 512;
 };
 
-CLI::App* add_bake_command(CLI::App& app, BakeArgs& args);
 int bake(const BakeArgs& args, std::ostream& out);
 
 }  // namespace criminowl::cli

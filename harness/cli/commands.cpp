@@ -1,6 +1,7 @@
 #include "harness/cli/commands.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "harness/core/gl_context.hpp"
 #include "harness/core/registry.hpp"
 #include "harness/core/shader.hpp"
+#include "harness/core/isolated.hpp"
 #include "harness/core/user_function.hpp"
 
 namespace criminowl::cli {
@@ -143,6 +145,18 @@ int eval(const EvalArgs& args) {
   std::vector<double> results;
   if (inputs.size() == 0) {
     // Nothing to evaluate: the header alone is the answer, on any backend.
+  } else if (h::backend_needs_gl(backend) && !spec.has_mirror()) {
+    // A user's shader runs under the watchdog, in a child process of its own.
+    const auto payload = h::run_isolated(
+        [&] {
+          const h::ShaderLibrary library;
+          h::GpuRunner gpu(h::shared_headless_context(), library);
+          h::Payload p;
+          p.arrays.push_back(h::evaluate(spec, backend, inputs, &gpu));
+          return p;
+        },
+        args.source.timeout, spec.name + " on " + h::backend_name(backend));
+    results = payload.arrays.at(0);
   } else if (h::backend_needs_gl(backend)) {
     const h::ShaderLibrary library;
     h::GpuRunner gpu(h::shared_headless_context(), library);
@@ -181,7 +195,34 @@ int check_expected(const CheckArgs& args, std::vector<h::Backend> backends, std:
   const h::InputSet inputs = read_samples(spec, args.expected, &expected);
 
   std::vector<h::CheckRow> rows;
-  if (std::any_of(backends.begin(), backends.end(), h::backend_needs_gl)) {
+  if (!spec.has_mirror()) {
+    // A user's shader runs under the watchdog, in a child process of its own (all its backends
+    // are GPU ones); the comparison is made here.
+    const auto payload = h::run_isolated(
+        [&] {
+          auto& context = h::shared_headless_context();
+          const h::ShaderLibrary library;
+          h::GpuRunner gpu(context, library);
+          h::Payload p;
+          p.texts.push_back(context.describe());
+          for (const auto backend : backends) {
+            gpu.prepare(spec, backend);
+            const auto start = std::chrono::steady_clock::now();
+            p.arrays.push_back(h::evaluate(spec, backend, inputs, &gpu));
+            p.arrays.push_back({std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+          }
+          return p;
+        },
+        args.source.timeout, spec.name + " (" + args.source.file + ") on the GPU");
+    out << "renderer: " << payload.texts.at(0) << std::endl;
+    std::vector<std::vector<double>> outputs;
+    std::vector<double> seconds;
+    for (size_t b = 0; b < backends.size(); ++b) {
+      outputs.push_back(payload.arrays.at(2 * b));
+      seconds.push_back(payload.arrays.at(2 * b + 1).at(0));
+    }
+    rows = h::compare_expected(spec, inputs, expected, tolerance, backends, outputs, seconds);
+  } else if (std::any_of(backends.begin(), backends.end(), h::backend_needs_gl)) {
     auto& context = h::shared_headless_context();
     out << "renderer: " << context.describe() << std::endl;
     const h::ShaderLibrary library;

@@ -28,6 +28,9 @@ struct SourceArgs {
   std::string function;
   std::string signature;
   std::vector<std::string> include_dirs;
+  // The GPU work of a --source function runs in a child process that is stopped after this many
+  // seconds: a shader that never ends, or crashes the driver, cannot take the CLI with it.
+  double timeout = 60;
 };
 
 struct EvalArgs {

@@ -1,7 +1,5 @@
 #include "harness/cli/demo_command.hpp"
 
-#include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
@@ -14,22 +12,6 @@ namespace criminowl::cli {
 
 namespace h = criminowl::harness;
 namespace fs = std::filesystem;
-
-CLI::App* add_demo_command(CLI::App& app, DemoArgs& args) {
-  auto* cmd = app.add_subcommand(
-      "demo",
-      "The owl in a window (GLFW + Dear ImGui): left drag orbits, the wheel zooms, space plays or pauses, tab hides "
-      "the panel of every parameter, esc quits.\nWith --frames N it draws N frames paused at --frame and exits; "
-      "--screenshot FILE.png saves the last one without the panel (what `criminowl render --msaa 1` writes for the "
-      "same options). Needs a display: run it under xvfb-run where there is none.");
-  add_scene_options(*cmd, args.scene);
-  cmd->add_option("--width", args.width, "Window width")->capture_default_str()->check(CLI::Range(1, 16384));
-  cmd->add_option("--height", args.height, "Window height")->capture_default_str()->check(CLI::Range(1, 16384));
-  cmd->add_option("--frames", args.frames, "Draw this many frames (paused) and exit")->check(CLI::Range(1, 1000000));
-  cmd->add_option("--screenshot", args.screenshot, "Save the last of --frames as PNG (written complete or not at all)");
-  cmd->add_flag("--no-ui", args.no_ui, "No panel");
-  return cmd;
-}
 
 int demo(const DemoArgs& args, std::ostream& out) {
   // Every option is checked before a window opens.

@@ -8,10 +8,6 @@
 
 #include "harness/cli/render_command.hpp"
 
-namespace CLI {
-class App;
-}
-
 namespace criminowl::cli {
 
 struct DemoArgs {
@@ -22,7 +18,6 @@ struct DemoArgs {
   bool no_ui = false;
 };
 
-CLI::App* add_demo_command(CLI::App& app, DemoArgs& args);
 int demo(const DemoArgs& args, std::ostream& out);
 
 }  // namespace criminowl::cli

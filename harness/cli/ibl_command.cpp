@@ -1,7 +1,6 @@
 // criminowl CLI: `criminowl ibl` (see ibl_command.hpp).
 #include "harness/cli/ibl_command.hpp"
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -77,31 +76,6 @@ ShError sh_error(const CubeImage& convolution, const CubeImage& sh) {
     }
   return e;
 }
-
-}  // namespace
-
-CLI::App* add_ibl_command(CLI::App& app, IblArgs& args) {
-  auto* cmd =
-      app.add_subcommand("ibl",
-                         "Image-based lighting maps of an environment on the GPU, written as EXR into DIR:\n"
-                         "  environment.exr, irradiance.exr (E/pi, convolution), sh_irradiance.exr (E/pi, SH9),\n"
-                         "  prefiltered_mip<M>.exr (GGX, roughness M/(mips-1)), brdf_lut.exr (R scale, G bias;\n"
-                         "  x NoV, y roughness, from the top), sh9.csv. Cube files are strips of the six faces\n"
-                         "  +X -X +Y -Y +Z -Z (6 size x size), rows from the top along GL's t.");
-  cmd->add_option("--env", args.env, "FILE (EXR, HDR, ...), builtin, or uniform:R,G,B")->required();
-  cmd->add_option("--out", args.out, "output directory DIR (created; written only when all maps are done)")->required();
-  cmd->add_option("--size", args.size, "environment and prefiltered face size, a power of two 4..2048 (default 128)");
-  cmd->add_option("--samples", args.samples, "GGX samples per prefiltered texel, 1..65536 (default 512)");
-  cmd->add_option("--lut-size", args.lut_size, "BRDF LUT size, 1..4096 (default 128)");
-  cmd->add_option(
-      "--lut-samples", args.lut_samples,
-      "GGX samples per LUT texel, 1..65536 (default 32768: a 128 LUT within 2e-3 of the integral down to NoV = 1/256)");
-  cmd->add_option("--mips", args.mips, "prefiltered mips, 1..log2(size)+1 (default min(6, log2(size)+1))");
-  cmd->add_option("--irradiance-size", args.irradiance_size, "irradiance face size, 1..size (default 32)");
-  return cmd;
-}
-
-namespace {
 
 // Every option checked before any work; the maps' parameters from them.
 harness::IblParams checked_params(const IblArgs& args) {

@@ -22,10 +22,6 @@
 #include <iosfwd>
 #include <string>
 
-namespace CLI {
-class App;
-}
-
 namespace criminowl::cli {
 
 struct IblArgs {
@@ -39,8 +35,6 @@ struct IblArgs {
   int irradiance_size = 32;  // irradiance cubes, at most --size
 };
 
-// Adds the `ibl` subcommand and its options (bound to args) to app.
-CLI::App* add_ibl_command(CLI::App& app, IblArgs& args);
 // Runs `ibl`; returns the exit code, throws on errors (main reports them, exit 2).
 int ibl(const IblArgs& args, std::ostream& out);
 

@@ -1,8 +1,6 @@
 // `criminowl mesh` (see mesh_command.hpp).
 #include "harness/cli/mesh_command.hpp"
 
-#include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -39,25 +37,6 @@ void print_counts(std::ostream& out, const harness::MorphMesh& mesh) {
 }
 
 }  // namespace
-
-CLI::App* add_mesh_command(CLI::App& app, MeshArgs& args) {
-  auto* mesh = app.add_subcommand("mesh", "Write the procedural owl as an OBJ sequence, or load and validate one");
-  auto* out = mesh->add_option("--out,-o", args.out, "Directory to write DIR/<prefix>_0000.obj ... into");
-  auto* frames = mesh->add_option("--frames,-n", args.frames, "Morph targets to write (1 to 100000)")
-                     ->capture_default_str()
-                     ->needs(out);
-  auto* triangles = mesh->add_option("--triangles,-t", args.triangles,
-                                     "Triangle budget T of the owl: 12 N^2 triangles, N = round(sqrt(T / 12))")
-                        ->capture_default_str()
-                        ->needs(out);
-  auto* prefix = mesh->add_option("--prefix", args.prefix, "File name prefix")->capture_default_str()->needs(out);
-  mesh->add_option("--load,-l", args.load, "OBJ files or patterns (owl_*.obj) to load and validate")
-      ->excludes(out)
-      ->excludes(frames)
-      ->excludes(triangles)
-      ->excludes(prefix);
-  return mesh;
-}
 
 int mesh(const MeshArgs& args, std::ostream& out) {
   using Clock = std::chrono::steady_clock;

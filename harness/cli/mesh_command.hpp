@@ -14,10 +14,6 @@
 #include <string>
 #include <vector>
 
-namespace CLI {
-class App;
-}
-
 namespace criminowl::cli {
 
 struct MeshArgs {
@@ -28,8 +24,6 @@ struct MeshArgs {
   std::vector<std::string> load;  // read these when given
 };
 
-// Adds the `mesh` subcommand and its options (bound to args) to app.
-CLI::App* add_mesh_command(CLI::App& app, MeshArgs& args);
 // Runs `mesh`; returns the exit code, throws on errors (main reports them, exit 2).
 int mesh(const MeshArgs& args, std::ostream& out);
 

@@ -1,7 +1,5 @@
 #include "harness/cli/render_command.hpp"
 
-#include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -48,55 +46,6 @@ std::string turntable_path(const std::string& out, int index, int count) {
 }
 
 }  // namespace
-
-void add_scene_options(CLI::App& cmd, SceneArgs& args) {
-  cmd.add_option("--mesh", args.mesh, "OBJ file or pattern of a morph-target sequence (default: the procedural owl)");
-  cmd.add_option("--triangles", args.triangles, "Triangle budget of the procedural owl")
-      ->capture_default_str()
-      ->check(CLI::Range(12, 2000000));
-  cmd.add_option("--targets", args.frames, "Morph targets of the procedural owl's animation")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 1000));
-  cmd.add_option(
-         "--preset", args.preset,
-         "The look: " +
-             [] {
-               std::string list;
-               for (const auto& n : h::preset_names()) list += (list.empty() ? "" : ", ") + n;
-               return list;
-             }())
-      ->capture_default_str();
-  cmd.add_option("--params", args.params, "JSON of shader parameters applied over the preset (what `demo` saves)");
-  cmd.add_option("--env", args.env, "builtin, uniform:R,G,B, or an equirect HDR/EXR file")->capture_default_str();
-  cmd.add_option("--texture", args.texture, "live (the wood evaluated per pixel) or baked (3D textures)")
-      ->capture_default_str();
-  cmd.add_option("--layout", args.layout, "Baked layout: dense, or sparse (only the bricks the surface touches)")
-      ->capture_default_str();
-  cmd.add_option("--bake-res", args.bake_res, "Baked voxels per axis")
-      ->capture_default_str()
-      ->check(CLI::Range(2, 2048));
-  cmd.add_option("--bake-format", args.bake_format, "rgba8, rgba16f or rgba32f")->capture_default_str();
-  cmd.add_option("--tess", args.tess, "Tessellation: flat, phong or blend (default: the preset's, phong)");
-  cmd.add_option("--tess-blend", args.tess_blend, "The blend mode's weight, 0 flat .. 1 Phong")
-      ->check(CLI::Range(0.0, 1.0));
-  auto* frame = cmd.add_option("--frame", args.frame, "Morph blend in [0, N - 1] (N targets)");
-  cmd.add_option("--time", args.time, "Seconds into the looping animation (30 frames a second)")
-      ->check(CLI::Range(0.0, 1e9))
-      ->excludes(frame);
-  cmd.add_flag("--no-ao", args.no_ao, "Without the baked ambient occlusion");
-  cmd.add_option("--ibl-samples", args.prefilter_samples, "GGX samples per prefiltered texel")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 1 << 20));
-  cmd.add_option("--ibl-face", args.ibl_face, "Texels per face edge of the environment cube and prefiltered mip 0")
-      ->capture_default_str()
-      ->check(CLI::Range(4, 2048));
-  cmd.add_option("--lut-size", args.lut_size, "BRDF LUT texels per side")
-      ->capture_default_str()
-      ->check(CLI::Range(2, 4096));
-  cmd.add_option("--lut-samples", args.lut_samples, "GGX samples per BRDF-LUT texel")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 1 << 22));
-}
 
 Scene resolve_scene(const SceneArgs& args) {
   Scene scene;
@@ -169,23 +118,6 @@ Scene resolve_scene(const SceneArgs& args) {
     scene.frame = h::frame_at_time(args.time, targets);
   }
   return scene;
-}
-
-CLI::App* add_render_command(CLI::App& app, RenderArgs& args) {
-  auto* cmd = app.add_subcommand(
-      "render",
-      "Render the carved wooden owl headless (EGL): PNG is tone-mapped (ACES filmic fit, Narkowicz 2015) and "
-      "sRGB-encoded, EXR is linear radiance with alpha = coverage. Prints one summary line: renderer, time per "
-      "stage, output.");
-  cmd->add_option("--out,-o", args.out, "Output file, .png or .exr (a turntable writes OUT_000.EXT, ...)")
-      ->capture_default_str();
-  cmd->add_option("--width", args.width, "Image width")->capture_default_str()->check(CLI::Range(1, 16384));
-  cmd->add_option("--height", args.height, "Image height")->capture_default_str()->check(CLI::Range(1, 16384));
-  cmd->add_option("--msaa", args.msaa, "Samples per pixel (1: none)")->capture_default_str()->check(CLI::Range(1, 16));
-  cmd->add_option("--turntable", args.turntable, "Render N frames around the owl (azimuth + 360 i / N)")
-      ->check(CLI::Range(1, 3600));
-  add_scene_options(*cmd, args.scene);
-  return cmd;
 }
 
 int render(const RenderArgs& args, std::ostream& out) {

@@ -9,10 +9,6 @@
 #include "harness/io/mesh.hpp"
 #include "harness/owl/render.hpp"
 
-namespace CLI {
-class App;
-}
-
 namespace criminowl::cli {
 
 // What `render` and `demo` both take: the mesh, the look, the scene, the frame.
@@ -38,9 +34,6 @@ struct SceneArgs {
   int lut_size = 128;
 };
 
-// Adds the SceneArgs options to a command.
-void add_scene_options(CLI::App& cmd, SceneArgs& args);
-
 // The scene the options describe, every option checked before any GL work: parsed options and
 // params (UsageError or ParamsError naming the option or key), the mesh loaded (ObjError), and the
 // frame resolved against its targets (UsageError for a frame outside [0, N - 1]).
@@ -62,7 +55,6 @@ struct RenderArgs {
   int turntable = 0;  // 0: one frame; N: N frames around the owl, OUT_000.EXT ...
 };
 
-CLI::App* add_render_command(CLI::App& app, RenderArgs& args);
 int render(const RenderArgs& args, std::ostream& out);
 
 }  // namespace criminowl::cli

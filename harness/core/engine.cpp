@@ -431,23 +431,41 @@ std::vector<CheckRow> check(const std::vector<const FunctionSpec*>& functions, c
 std::vector<CheckRow> check_expected(const FunctionSpec& spec, const InputSet& inputs,
                                      const std::vector<double>& expected, const Tolerance& tolerance,
                                      const std::vector<Backend>& backends, GpuRunner* gpu) {
-  if (expected.size() != inputs.size() * size_t(spec.output_components()))
-    throw std::invalid_argument(spec.name + ": " + std::to_string(expected.size()) + " expected values for " +
-                                std::to_string(inputs.size()) + " samples of " +
-                                std::to_string(spec.output_components()) + " components");
-  std::vector<CheckRow> rows;
+  std::vector<std::vector<double>> outputs;
+  std::vector<double> seconds;
   for (Backend backend : backends) {
     if (gpu) gpu->prepare(spec, backend);
     const auto start = std::chrono::steady_clock::now();
-    const std::vector<double> out = evaluate(spec, backend, inputs, gpu);
-    const auto stop = std::chrono::steady_clock::now();
+    outputs.push_back(evaluate(spec, backend, inputs, gpu));
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  return compare_expected(spec, inputs, expected, tolerance, backends, outputs, seconds);
+}
+
+std::vector<CheckRow> compare_expected(const FunctionSpec& spec, const InputSet& inputs,
+                                       const std::vector<double>& expected, const Tolerance& tolerance,
+                                       const std::vector<Backend>& backends,
+                                       const std::vector<std::vector<double>>& outputs,
+                                       const std::vector<double>& seconds) {
+  const size_t values = inputs.size() * size_t(spec.output_components());
+  if (expected.size() != values)
+    throw std::invalid_argument(spec.name + ": " + std::to_string(expected.size()) + " expected values for " +
+                                std::to_string(inputs.size()) + " samples of " +
+                                std::to_string(spec.output_components()) + " components");
+  if (outputs.size() != backends.size() || seconds.size() != backends.size())
+    throw std::invalid_argument(spec.name + ": one output and one time per backend");
+  std::vector<CheckRow> rows;
+  for (size_t b = 0; b < backends.size(); ++b) {
+    if (outputs[b].size() != values)
+      throw std::invalid_argument(spec.name + " on " + backend_name(backends[b]) + ": " +
+                                  std::to_string(outputs[b].size()) + " results for " + std::to_string(values));
     CheckRow row;
     row.function = spec.name;
-    row.backend = backend;
-    row.stats = compare_with(spec, inputs, out, expected, Judgement{tolerance, true});
+    row.backend = backends[b];
+    row.stats = compare_with(spec, inputs, outputs[b], expected, Judgement{tolerance, true});
     row.tolerance = tolerance.describe();
     row.reference = "expected";
-    row.seconds = std::chrono::duration<double>(stop - start).count();
+    row.seconds = seconds[b];
     if (row.stats.worst) row.worst_input = describe_sample(spec, inputs, *row.stats.worst);
     rows.push_back(std::move(row));
   }

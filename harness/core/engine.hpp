@@ -138,6 +138,14 @@ std::vector<CheckRow> check_expected(const FunctionSpec& spec, const InputSet& i
                                      const std::vector<double>& expected, const Tolerance& tolerance,
                                      const std::vector<Backend>& backends, GpuRunner* gpu);
 
+// check_expected on results already computed (one output and its seconds per backend, in
+// order): for results that come from elsewhere, such as a watchdog's child process.
+std::vector<CheckRow> compare_expected(const FunctionSpec& spec, const InputSet& inputs,
+                                       const std::vector<double>& expected, const Tolerance& tolerance,
+                                       const std::vector<Backend>& backends,
+                                       const std::vector<std::vector<double>>& outputs,
+                                       const std::vector<double>& seconds);
+
 // The accuracy table as text (aligned columns) and as CSV.
 std::string format_table(const std::vector<CheckRow>& rows);
 std::string format_csv(const std::vector<CheckRow>& rows);

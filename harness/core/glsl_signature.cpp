@@ -147,8 +147,11 @@ std::string with_columns(const std::string& log) {
     if (line.find("compilation terminated") != std::string::npos ||
         line.find("compilation errors.") != std::string::npos)
       continue;
+    // std::regex (libstdc++) recurses once per character it matches: a line of glslang's log that
+    // quotes a long #error overflowed the stack. Such a line keeps its place without a column.
+    constexpr size_t kLongestMatched = 4096;
     std::smatch m;
-    if (std::regex_match(line, m, located)) {
+    if (line.size() <= kLongestMatched && std::regex_match(line, m, located)) {
       std::ifstream file(m[2].str(), std::ios::binary);
       std::string text;
       for (int n = std::stoi(m[3].str()); n > 0 && std::getline(file, text);) --n;

@@ -1,11 +1,15 @@
 #include "harness/core/shader.hpp"
+#include "harness/io/limits.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <sstream>
+#include <string_view>
 
 #if defined(__unix__) || defined(__APPLE__)
 #include <dlfcn.h>
@@ -74,7 +78,8 @@ void ShaderLibrary::add_directory(const fs::path& dir) { dirs_.push_back(dir); }
 fs::path ShaderLibrary::resolve(const std::string& include_path) const {
   for (const auto& dir : dirs_) {
     const fs::path candidate = dir / include_path;
-    if (fs::is_regular_file(candidate)) return candidate;
+    std::error_code ec;  // a name too long for the file system, say: not there (no filesystem_error)
+    if (fs::is_regular_file(candidate, ec)) return candidate;
   }
   std::string where;
   for (const auto& dir : dirs_) where += (where.empty() ? "" : ", ") + dir.string();
@@ -83,6 +88,11 @@ fs::path ShaderLibrary::resolve(const std::string& include_path) const {
 
 namespace {
 std::string read_file(const fs::path& path) {
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (!ec && size > limits::kGlslFileBytes)
+    throw ShaderError(path.string() + ": " + std::to_string(size) + " bytes, more than the GLSL file limit of " +
+                      std::to_string(limits::kGlslFileBytes));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ShaderError("cannot read GLSL file " + path.string());
   std::ostringstream text;
@@ -103,12 +113,44 @@ ShaderSource ShaderLibrary::expand(const std::string& root_text, const std::stri
   return out;
 }
 
+namespace {
+
+// The directives expand_into acts on, matched by hand: std::regex (libstdc++) recurses once per
+// character it matches, and a line of 30000 blanks overflowed the stack. Blanks are regex's \s.
+bool blank(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r'; }
+bool word(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// The word after a line's leading '#' and blanks ("include", "version", "define"), and in `rest`
+// what follows it; empty when the line is no directive.
+std::string_view directive(std::string_view line, std::string_view& rest) {
+  size_t i = 0;
+  while (i < line.size() && blank(line[i])) ++i;
+  if (i == line.size() || line[i] != '#') return {};
+  for (++i; i < line.size() && blank(line[i]);) ++i;
+  size_t end = i;
+  while (end < line.size() && word(line[end])) ++end;
+  rest = line.substr(end);
+  return line.substr(i, end - i);
+}
+
+// What follows #include: blanks, "path", blanks and an optional // comment. The path, or nothing
+// when the directive is malformed.
+std::optional<std::string> include_path(std::string_view rest) {
+  size_t open = 0;
+  while (open < rest.size() && blank(rest[open])) ++open;
+  if (open == 0 || open == rest.size() || rest[open] != '"') return std::nullopt;
+  const size_t close = rest.find('"', open + 1);
+  if (close == std::string_view::npos || close == open + 1) return std::nullopt;
+  size_t after = close + 1;
+  while (after < rest.size() && blank(rest[after])) ++after;
+  if (after < rest.size() && rest.substr(after, 2) != "//") return std::nullopt;
+  return std::string(rest.substr(open + 1, close - open - 1));
+}
+
+}  // namespace
+
 void ShaderLibrary::expand_into(const std::string& text, const std::string& name, const fs::path& dir,
                                 ShaderSource& out, std::vector<std::string>& stack, std::vector<fs::path>& seen) const {
-  static const std::regex include_re(R"re(^\s*#\s*include\s+"([^"]+)"\s*(//.*)?$)re");
-  static const std::regex bad_include_re(R"(^\s*#\s*include\b.*$)");
-  static const std::regex version_re(R"(^\s*#\s*version\b.*$)");
-
   const int index = int(out.files.size());
   out.files.push_back(name);
   stack.push_back(name);
@@ -121,9 +163,14 @@ void ShaderLibrary::expand_into(const std::string& text, const std::string& name
   while (std::getline(lines, line)) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::smatch match;
-    if (std::regex_match(line, match, include_re)) {
-      const std::string child = match[1].str();
+    std::string_view rest;
+    const std::string_view keyword = directive(line, rest);
+    if (keyword == "include") {
+      const std::optional<std::string> included = include_path(rest);
+      if (!included)
+        throw ShaderError(name + ":" + std::to_string(number) +
+                          ": malformed #include (expected #include \"topic/name.glsl\")");
+      const std::string& child = *included;
       // A file's own directory first (a user's files include each other by relative path), then
       // the search directories.
       fs::path path;
@@ -149,10 +196,7 @@ void ShaderLibrary::expand_into(const std::string& text, const std::string& name
       out.text += "#line " + std::to_string(number + 1) + " " + std::to_string(index) + "\n";
       continue;
     }
-    if (std::regex_match(line, bad_include_re))
-      throw ShaderError(name + ":" + std::to_string(number) +
-                        ": malformed #include (expected #include \"topic/name.glsl\")");
-    if (!root && std::regex_match(line, version_re)) {
+    if (!root && keyword == "version") {
       // A user's function file may carry its own #version: the wrapper's is the one that counts
       // (only the first line of a shader may be one), so the line is kept empty.
       out.text += '\n';
@@ -160,8 +204,11 @@ void ShaderLibrary::expand_into(const std::string& text, const std::string& name
     }
     out.text += line;
     out.text += '\n';
-    if (root && number == 1 && std::regex_match(line, version_re))
-      out.text += "#line 2 " + std::to_string(index) + "\n";
+    if (out.text.size() > limits::kGlslExpandedBytes)
+      throw ShaderError(name + ":" + std::to_string(number) + ": the shader passes " +
+                        std::to_string(limits::kGlslExpandedBytes) +
+                        " bytes after #include expansion (the GLSL limit)");
+    if (root && number == 1 && keyword == "version") out.text += "#line 2 " + std::to_string(index) + "\n";
   }
   stack.pop_back();
 }

@@ -50,8 +50,9 @@ glm::vec3 parse_uniform(const std::string& spec) {
   return colour;
 }
 
-ImageRGB from_file(const std::string& path) {
-  const Image image = read_image(path);
+}  // namespace
+
+ImageRGB environment_rgb(const Image& image, const std::string& path) {
   if (image.width != 2 * image.height) {
     throw ImageError("cannot use " + path + " as an environment: it is " + std::to_string(image.width) + " x " +
                      std::to_string(image.height) + ", an equirectangular image is twice as wide as high");
@@ -69,6 +70,8 @@ ImageRGB from_file(const std::string& path) {
   }
   return rgb;
 }
+
+namespace {
 
 // One soft rectangular light: centre direction, half extents (radians) along right and up, edge
 // softness (radians), radiance.
@@ -204,7 +207,7 @@ Environment load_environment(const std::string& spec, int builtin_width) {
     for (size_t i = 0; i < env.image.texels.size(); ++i) env.image.texels[i] = colour[int(i % 3)];
     env.description = "uniform " + spec.substr(8);
   } else {
-    env.image = from_file(spec);
+    env.image = environment_rgb(read_image(spec), spec);
     env.description = spec + " (" + std::to_string(env.image.width) + " x " + std::to_string(env.image.height) + ")";
   }
   env.stats = sanitize(env.image);

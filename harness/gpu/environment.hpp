@@ -59,6 +59,12 @@ struct Environment {
 // non-negative). Throws ImageError naming the file or the spec and what was wrong.
 Environment load_environment(const std::string& spec, int builtin_width = 1024);
 
+// What load_environment makes of a decoded file (read_image's Image: width, height and channels
+// >= 1, width x height x channels values): RGB, grey (1 or 2 channels) replicated, alpha and any
+// further channels dropped; not yet sanitised. Throws ImageError naming `path` unless the image is
+// twice as wide as high.
+ImageRGB environment_rgb(const Image& image, const std::string& path);
+
 // Replaces negative, NaN and Inf channels by 0; returns what it found and the energy change.
 SanitizeStats sanitize(ImageRGB& image);
 

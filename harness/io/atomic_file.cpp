@@ -12,6 +12,8 @@
 #include <system_error>
 #include <utility>
 
+#include "harness/io/interrupt_cleanup.hpp"
+
 #if defined(__unix__) || defined(__APPLE__)
 #include <fcntl.h>
 #include <unistd.h>
@@ -40,8 +42,10 @@ std::string create_temporary(const std::string& path) {
     std::snprintf(tag, sizeof tag, "%08x", unsigned(random()));
     const fs::path candidate =
         target.parent_path() / ("." + target.stem().string() + ".tmp-" + tag + target.extension().string());
+    const interrupt::InterruptDeferral defer;  // the file and its record appear together
     if (std::FILE* file = std::fopen(candidate.string().c_str(), "wx")) {
       std::fclose(file);
+      interrupt::track(candidate.string());
       return candidate.string();
     }
     if (errno != EEXIST) cannot_write(path, std::strerror(errno));
@@ -100,8 +104,10 @@ AtomicFile::~AtomicFile() { discard(); }
 void AtomicFile::discard() noexcept {
   file_.reset();
   if (temp_path_.empty()) return;
+  const interrupt::InterruptDeferral defer;
   std::error_code ec;
   fs::remove(temp_path_, ec);
+  interrupt::untrack(temp_path_);
   temp_path_.clear();
 }
 
@@ -145,12 +151,14 @@ void AtomicFile::finish() {
 
 void AtomicFile::publish() {
   if (path_ == "-") return;
+  const interrupt::InterruptDeferral defer;  // renamed and forgotten together
   std::error_code ec;
   fs::rename(temp_path_, path_, ec);
   if (ec) {
     discard();
     cannot_write(path_, ec.message());
   }
+  interrupt::untrack(temp_path_);
   temp_path_.clear();
   sync_directory(fs::path(path_).parent_path());
 }
@@ -160,6 +168,7 @@ AtomicFile& AtomicFileSet::add(std::string path) { return files_.emplace_back(st
 std::vector<std::string> AtomicFileSet::commit() {
   for (auto& file : files_) file.finish();
   std::vector<std::string> paths;
+  const interrupt::InterruptDeferral defer;  // a signal waits until every file is renamed
   for (auto& file : files_) {
     file.publish();
     paths.push_back(file.path());

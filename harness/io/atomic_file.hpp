@@ -13,7 +13,8 @@
 // Files that must appear together (an OBJ sequence, a bake, a turntable, the IBL maps) go in an
 // AtomicFileSet: its commit() first finishes every file (close, fsync: where writes fail), then
 // renames them all. "-" is standard output, written directly (a pipe cannot be taken back). Errors
-// throw std::runtime_error, "cannot write <path>: <why>".
+// throw std::runtime_error, "cannot write <path>: <why>". In a program that installed the interrupt
+// cleanup (harness/io/interrupt_cleanup.hpp), SIGINT and SIGTERM remove the temporaries too.
 #pragma once
 
 #include <deque>

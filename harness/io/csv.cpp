@@ -1,5 +1,6 @@
 #include "harness/io/csv.hpp"
 
+#include "harness/io/limits.hpp"
 #include "harness/io/parse_number.hpp"
 
 #include <algorithm>
@@ -121,14 +122,36 @@ CsvReader::CsvReader(std::istream& in, std::string source) : in_(in), source_(st
     }
   } while (skipped(text_));
   header_line_ = line_;
-  for (const auto name : split(text_)) {
+  const auto names = split(text_);
+  if (names.size() > limits::kCsvColumns)
+    fail(line_, std::to_string(names.size()) + " columns, more than " + std::to_string(limits::kCsvColumns) +
+                    " (the CSV column limit)");
+  for (const auto name : names) {
     if (name.empty()) fail(line_, "column " + std::to_string(columns_.size() + 1) + " has no name");
     columns_.emplace_back(name);
   }
 }
 
 bool CsvReader::read_line() {
-  if (!std::getline(in_, text_)) return false;
+  // std::getline would hold a whole 1 GB line before it could be refused: the line is taken from
+  // the stream buffer a character at a time and refused as soon as it passes the limit.
+  text_.clear();
+  std::streambuf* buffer = in_.rdbuf();
+  int c = buffer ? buffer->sbumpc() : std::char_traits<char>::eof();
+  if (c == std::char_traits<char>::eof()) {
+    in_.setstate(std::ios::eofbit);
+    return false;
+  }
+  while (c != std::char_traits<char>::eof() && c != '\n') {
+    if (text_.size() >= limits::kCsvLineBytes)
+      fail(line_ + 1,
+           "the line is longer than " + std::to_string(limits::kCsvLineBytes) + " bytes (the CSV line limit)");
+    text_.push_back(char(c));
+    c = buffer->sbumpc();
+  }
+  if (c == std::char_traits<char>::eof()) in_.setstate(std::ios::eofbit);
+  if (line_ == std::numeric_limits<int>::max())
+    fail(line_, "more than " + std::to_string(line_) + " lines, comments and blank lines included (the CSV limit)");
   ++line_;
   if (!text_.empty() && text_.back() == '\r') text_.pop_back();
   // Editors on Windows start UTF-8 files with a byte order mark.
@@ -144,6 +167,8 @@ bool CsvReader::next() {
       return false;
     }
   } while (skipped(text_));
+  if (++rows_ > limits::kCsvRows)
+    fail(line_, "more than " + std::to_string(limits::kCsvRows) + " rows (the CSV row limit): split the file");
   fields_ = split(text_);
   if (fields_.size() != columns_.size())
     fail(line_, std::to_string(fields_.size()) + (fields_.size() == 1 ? " field" : " fields") + ", expected " +

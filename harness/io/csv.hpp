@@ -90,6 +90,7 @@ class CsvReader {
   std::vector<std::string> columns_;
   int header_line_ = 0;
   int line_ = 0;
+  size_t rows_ = 0;
   std::string text_;
   std::vector<std::string_view> fields_;  // into text_
 };

@@ -1,4 +1,5 @@
 #include "harness/io/image_io.hpp"
+#include "harness/io/limits.hpp"
 
 #include <OpenImageIO/imageio.h>
 
@@ -70,6 +71,16 @@ Image read_image(const std::string& path) {
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
     throw ImageError("cannot read " + path + ": empty image");
   if (spec.depth > 1) throw ImageError("cannot read " + path + ": volume images are not supported");
+  // From the header, before any pixel is allocated.
+  if (spec.width > limits::kImageSide || spec.height > limits::kImageSide)
+    throw ImageError("cannot read " + path + ": " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+                     " is larger than the image limit of " + std::to_string(limits::kImageSide) + " on a side");
+  if (spec.nchannels > limits::kImageChannels)
+    throw ImageError("cannot read " + path + ": " + std::to_string(spec.nchannels) +
+                     " channels, more than the limit of " + std::to_string(limits::kImageChannels));
+  if (uint64_t(spec.width) * uint64_t(spec.height) * uint64_t(spec.nchannels) > limits::kImageValues)
+    throw ImageError("cannot read " + path + ": " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+                     " x " + std::to_string(spec.nchannels) + " values, more than the image limit of 2^30");
   Image image;
   image.width = spec.width;
   image.height = spec.height;

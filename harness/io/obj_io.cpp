@@ -1,5 +1,6 @@
 // OBJ sequences in and out (see obj_io.hpp for the rules).
 #include "harness/io/obj_io.hpp"
+#include "harness/io/limits.hpp"
 
 #include <algorithm>
 #include <array>
@@ -222,10 +223,14 @@ class Scanner {
       const char* expected = "v takes x y z, x y z w or x y z r g b";
       if (args != 3 && args != 4 && args != 6)
         fail("v has " + std::to_string(args) + " numbers, expected 3, 4 or 6 (x y z [w] or x y z r g b)");
+      if (scan_.positions.size() >= limits::kObjVertices)
+        fail("more than " + std::to_string(limits::kObjVertices) + " vertices (the OBJ vertex limit)");
       scan_.positions.push_back(triple(1, expected));
       for (size_t i = 4; i <= args; ++i) number(tokens_[i], expected);
     } else if (keyword == "vn") {
       if (args != 3) fail("vn has " + std::to_string(args) + " numbers, expected 3 (x y z)");
+      if (scan_.normals.size() >= limits::kObjVertices)
+        fail("more than " + std::to_string(limits::kObjVertices) + " normals (the OBJ vertex limit)");
       scan_.normals.push_back(triple(1, "vn takes x y z"));
     } else if (keyword == "vt") {
       if (args < 1 || args > 3) fail("vt has " + std::to_string(args) + " numbers, expected 1 to 3 (u [v [w]])");
@@ -233,6 +238,10 @@ class Scanner {
       ++scan_.texcoords;
     } else if (keyword == "f") {
       if (args < 3) fail("a face needs at least 3 corners, got " + std::to_string(args) + " (f v1 v2 v3 ...)");
+      if (scan_.faces.size() >= limits::kObjFaces)
+        fail("more than " + std::to_string(limits::kObjFaces) + " faces (the OBJ face limit)");
+      if (scan_.corners.size() + args > 4 * limits::kObjFaces)
+        fail("more than " + std::to_string(4 * limits::kObjFaces) + " face corners (the OBJ face limit, 4 per face)");
       Face face{scan_.corners.size(), args, line_};
       for (size_t i = 1; i <= args; ++i) scan_.corners.push_back(corner(tokens_[i]));
       scan_.faces.push_back(face);
@@ -380,6 +389,9 @@ std::string read_whole(const std::string& path) {
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw ObjError("cannot open " + path + ": no such file or not readable");
   const std::streamoff size = in.tellg();
+  if (size > std::streamoff(limits::kObjFileBytes))
+    throw ObjError(path + ": " + std::to_string(size) + " bytes, more than the OBJ file limit of " +
+                   std::to_string(limits::kObjFileBytes));
   in.seekg(0);
   std::string text(size > 0 ? size_t(size) : 0, '\0');
   if (size < 0 || !in.read(text.data(), std::streamsize(text.size()))) throw ObjError(path + ": read error");
@@ -470,6 +482,9 @@ std::vector<std::string> expand_obj_paths(const std::vector<std::string>& argume
     std::sort(names.begin(), names.end(),
               [](const std::string& x, const std::string& y) { return natural_less(x, y); });
     for (const auto& n : names) files.push_back((path.parent_path() / n).string());
+    if (files.size() > limits::kObjSequenceFiles)
+      throw ObjError(argument + ": more than " + std::to_string(limits::kObjSequenceFiles) +
+                     " files (the OBJ sequence limit)");
   }
   return files;
 }

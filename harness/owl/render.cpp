@@ -1,4 +1,5 @@
 #include "harness/owl/render.hpp"
+#include "harness/io/limits.hpp"
 
 #include <epoxy/gl.h>
 
@@ -577,6 +578,11 @@ Image OwlRenderer::render(const RenderParams& params, float frame, int width, in
   GLint max_samples = 1;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   const int samples = std::clamp(msaa, 1, std::max(1, int(max_samples)));
+  // Before any framebuffer is allocated: the multisampled colour and depth grow with all three.
+  if (uint64_t(width) * uint64_t(height) * uint64_t(samples) > limits::kRenderSamples)
+    throw std::invalid_argument("owl renderer: " + std::to_string(width) + " x " + std::to_string(height) + " x " +
+                                std::to_string(samples) + " samples is more than the render limit of " +
+                                std::to_string(limits::kRenderSamples) + " (fewer pixels or less --msaa)");
   GLint previous = 0;
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
   Target target(width, height, 1, samples);

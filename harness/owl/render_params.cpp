@@ -1,8 +1,10 @@
 #include "harness/owl/render_params.hpp"
+#include "harness/io/limits.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <utility>
@@ -343,12 +345,26 @@ RenderParams apply_json(RenderParams p, const json& root) {
 }
 
 RenderParams load_params(const std::string& path, const RenderParams& base) {
-  std::ifstream file(path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw ParamsError(path + ": is a directory, expected a JSON file");
+  std::ifstream file(path, std::ios::binary | std::ios::ate);
   if (!file) throw ParamsError(path + ": cannot open the parameter file");
+  // The size and the depth are limited before the document is built.
+  const std::streamoff size = file.tellg();
+  if (size > std::streamoff(limits::kJsonBytes))
+    throw ParamsError(path + ": " + std::to_string(size) + " bytes, more than the parameter file limit of " +
+                      std::to_string(limits::kJsonBytes));
+  file.seekg(0);
   json root;
   try {
-    root = json::parse(file);
-  } catch (const json::parse_error& e) {
+    root = json::parse(file, [&path](int depth, json::parse_event_t, json&) {
+      if (depth > limits::kJsonDepth)
+        throw ParamsError(path + ": nested deeper than " + std::to_string(limits::kJsonDepth) +
+                          " levels (the parameter file limit)");
+      return true;
+    });
+  } catch (const json::exception& e) {
+    // parse_error for bad syntax, out_of_range for a number past double's range (1e400).
     throw ParamsError(path + ": not valid JSON: " + e.what());
   }
   try {

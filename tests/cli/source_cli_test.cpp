@@ -2,6 +2,7 @@
 // from its source file and a CSV of expected values, run as a user runs the CLI.
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -152,5 +153,39 @@ TEST_CASE("eval and check --source: bad input exits 2, names what is wrong, writ
     CHECK_THAT(run.err, Contains(c.message));
     CHECK(dir.files() == std::set<std::string>{"user.glsl", "broken.glsl", "overloads.glsl", "in.csv", "expected.csv",
                                                "malformed.csv", "missing.csv", "fraction.csv"});
+  }
+}
+
+TEST_CASE("eval and check --source: a shader that runs past --timeout is stopped, exit 2, nothing written",
+          "[gpu][cli]") {
+  Scratch dir;
+  // Endless in intent. llvmpipe ends any shader loop after 65535 iterations, so the loop is made
+  // heavy instead: 20000 samples of 65535 x 8 sines take about 30 s on two cores.
+  dir.write("slow.glsl",
+            "float forever(float x) {\n"
+            "  float y = x;\n"
+            "  for (int i = 0; i >= 0; ++i) {\n"
+            "    y = sin(y * 1.37 + 0.1); y = sin(y * 1.37 + 0.1); y = sin(y * 1.37 + 0.1); y = sin(y * 1.37 + 0.1);\n"
+            "    y = sin(y * 1.37 + 0.1); y = sin(y * 1.37 + 0.1); y = sin(y * 1.37 + 0.1); y = sin(y * 1.37 + 0.1);\n"
+            "  }\n"
+            "  return y;\n"
+            "}\n");
+  std::string in = "x\n", expected = "x,out\n";
+  for (int i = 0; i < 20000; ++i) {
+    in += std::to_string(i) + "\n";
+    expected += std::to_string(i) + ",0\n";
+  }
+  dir.write("in.csv", in);
+  dir.write("expected.csv", expected);
+  for (const char* args : {"eval --source slow.glsl -f forever --in in.csv --out out.csv --timeout 1.5",
+                           "check --source slow.glsl -f forever -e expected.csv -t abs:1 --csv t.csv --timeout 1.5"}) {
+    const auto start = std::chrono::steady_clock::now();
+    const Run run = run_cli(dir, args);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    INFO(args << "\n" << run.err);
+    CHECK(run.code == 2);
+    CHECK_THAT(run.err, Contains("did not finish within 1.5 s (--timeout) and was stopped"));
+    CHECK(seconds < 15);  // the timeout, plus start-up and glslang on a loaded machine
+    CHECK(dir.files() == std::set<std::string>{"slow.glsl", "in.csv", "expected.csv"});
   }
 }

@@ -19,3 +19,7 @@ add_test(NAME "bench: python eval_speed.py --quick runs"
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/python/eval_speed.py --quick)
 set_tests_properties("bench: python eval_speed.py --quick runs" PROPERTIES
   LABELS "bench;gpu;python" ENVIRONMENT "${criminowl_python_env}" TIMEOUT 120)
+
+if(CRIMINOWL_SANITIZE)
+  criminowl_sanitize_tests()
+endif()

@@ -38,3 +38,7 @@ add_test(NAME "shader_check: criminowl_add_shader_check names each bad argument"
   COMMAND ${CMAKE_COMMAND} -DHELPER=${PROJECT_SOURCE_DIR}/scripts/cmake/criminowlShaderCheck.cmake
   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/helper_errors -P ${CMAKE_CURRENT_SOURCE_DIR}/helper_errors.cmake)
 set_tests_properties("shader_check: criminowl_add_shader_check names each bad argument" PROPERTIES LABELS cpu)
+
+if(CRIMINOWL_SANITIZE)
+  criminowl_sanitize_tests()
+endif()

@@ -1,0 +1,4 @@
+g
+
+#include "user.glsl"
+float g(float x) { return x; }

@@ -1,0 +1,6 @@
+g
+
+#define T float
+#ifdef T
+T g(const in T x) { return x; }
+#endif

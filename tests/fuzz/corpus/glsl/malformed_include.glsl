@@ -1,0 +1,4 @@
+g
+
+#include <criminowl/math/constants.glsl>
+float g(float x) { return x; }

@@ -1,0 +1,4 @@
+g
+
+#include "nowhere/none.glsl"
+float g(float x) { return x; }

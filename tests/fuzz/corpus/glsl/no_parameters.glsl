@@ -1,0 +1,3 @@
+g
+
+float g() { return 1.0; }

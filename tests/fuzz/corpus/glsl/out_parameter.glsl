@@ -1,0 +1,3 @@
+g
+
+float g(float x, out float y) { y = x; return x; }

@@ -1,0 +1,3 @@
+g
+
+void g(float x) { }

@@ -1,0 +1,3 @@
+g
+
+float g(float x) { return x +; }

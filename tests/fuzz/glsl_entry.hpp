@@ -1,0 +1,51 @@
+// Fuzz target glsl: a user's GLSL function as `eval --source FILE --function NAME [--signature S]`
+// reads it (load_user_function, harness/core/user_function.cpp, less its registry entry): the
+// file #included by a wrapper and expanded (ShaderLibrary::expand, harness/core/shader.hpp), its
+// functions' signatures read by glslang (read_glsl_functions, harness/core/glsl_signature.hpp) and
+// one picked by name and signature (select_glsl_function).
+//
+// Input: the function's name on the first line, the signature on the second (often empty), then
+// the GLSL file, written to a scratch file user.glsl; its #includes find criminowl's GLSL library.
+// Documented errors: ShaderError and std::invalid_argument, each a sentence with a place in it
+// (": "), not a bare "stoi".
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "harness/core/glsl_signature.hpp"
+#include "harness/core/shader.hpp"
+#include "tests/fuzz/fuzz_support.hpp"
+
+namespace criminowl::fuzz {
+
+inline int fuzz_glsl(const uint8_t* data, size_t size) {
+  const std::string_view input = as_text(data, size);
+  const size_t name_end = input.find('\n');
+  if (name_end == std::string_view::npos) return 0;
+  const size_t signature_end = input.find('\n', name_end + 1);
+  if (signature_end == std::string_view::npos) return 0;
+  const std::string name(input.substr(0, name_end));
+  const std::string signature(input.substr(name_end + 1, signature_end - name_end - 1));
+  const std::filesystem::path file = scratch_dir() / "user.glsl";
+  write_file(file, input.substr(signature_end + 1));
+  static const harness::ShaderLibrary library;  // criminowl's GLSL library
+  try {
+    const harness::ShaderSource expanded =
+        library.expand("#version 450 core\n#include \"" + file.string() + "\"\n", "<criminowl's signature reader>");
+    const std::vector<harness::GlslFunction> functions = harness::read_glsl_functions(expanded);
+    const harness::GlslFunction& f =
+        harness::select_glsl_function(functions, name, signature, "user.glsl", file.string());
+    require(f.name == name && f.result && !f.params.empty(), "select_glsl_function chose what it cannot run");
+    for (const auto& p : f.params) require(p.value.has_value(), "select_glsl_function: a parameter it cannot pass");
+  } catch (const harness::ShaderError& e) {
+    require_names(e.what(), ": ");
+  } catch (const std::invalid_argument& e) {
+    require_names(e.what(), ": ");
+  }
+  return 0;
+}
+
+}  // namespace criminowl::fuzz

@@ -1,0 +1,6 @@
+// libFuzzer's entry for the obj_sequence target (tests/fuzz/obj_sequence_entry.hpp; docs/fuzzing.md).
+#include "tests/fuzz/obj_sequence_entry.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  return criminowl::fuzz::fuzz_obj_sequence(data, size);
+}
