@@ -22,6 +22,19 @@ if(CRIMINOWL_BUILD_HARNESS AND CRIMINOWL_BUILD_CLI)
     # Catch2's main is not under test: uninstrumented at -O0 (instrumented, it alone takes minutes
     # to compile on two cores).
     set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS "-O0;-fno-sanitize=all")
+    # The sanitized build runs the GPU cases of these files: the ones whose host code is
+    # criminowl's own beyond the check engine (the CLI, the pipelines, the renderer through
+    # render_cli and gbuffer, the demo, the engine and codegen), and one library function's whole
+    # path (gradientnoise: compute, fragment, extremes). Every other file runs its CPU cases there
+    # (the C++ mirror under UBSan); its GPU cases compare JIT-compiled GLSL, which no sanitizer
+    # sees, through the engine path these already cover, at some 25 minutes of the two cores
+    # (render_test's looks alone take 3.5 minutes: docs/sanitizers.md).
+    set(CRIMINOWL_SANITIZED_GPU_FILES eval_test source_cli_test bake_cli_test render_cli_test signal_cli_test
+      ibl_command_test pipeline_test context_test shader_test user_function_test precision_test bake_test ao_test
+      gbuffer_test tess_pipeline_test demo_test gradientnoise_test)
+    # Left out there: the count of 4 million tessellated primitives. Mesa's tessellator grows its
+    # buffers by realloc, which ASan makes a fresh copy every time: 160 s of driver work.
+    set(CRIMINOWL_SANITIZED_SKIP_tess_pipeline_test "~*only the eye regions are subdivided")
   endif()
   # docs/functions.md is generated from the registry: stale is a failure.
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -39,7 +52,15 @@ if(CRIMINOWL_BUILD_HARNESS AND CRIMINOWL_BUILD_CLI)
     if(NOT test_gpu EQUAL -1)
       set(test_label gpu)
     endif()
-    add_test(NAME "${test_topic}/${test_name}" COMMAND criminowl_tests --filenames-as-tags "[#${test_name}]~[.]")
+    set(test_filter "[#${test_name}]~[.]")
+    if(CRIMINOWL_SANITIZE AND test_label STREQUAL "gpu")
+      if(NOT test_name IN_LIST CRIMINOWL_SANITIZED_GPU_FILES)
+        string(APPEND test_filter "~[gpu]")  # its CPU cases only: no GL context
+        set(test_label cpu)
+      endif()
+      string(APPEND test_filter "${CRIMINOWL_SANITIZED_SKIP_${test_name}}")
+    endif()
+    add_test(NAME "${test_topic}/${test_name}" COMMAND criminowl_tests --filenames-as-tags "${test_filter}")
     set_tests_properties("${test_topic}/${test_name}" PROPERTIES LABELS ${test_label})
   endforeach()
 endif()
@@ -73,4 +94,42 @@ if(CRIMINOWL_SANITIZE)
   if(TEST harness/isolated_test)
     set_property(TEST harness/isolated_test APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=${CRIMINOWL_ASAN_OPTIONS}:handle_segv=0")
   endif()
+endif()
+
+# ---- sanitizer job: the OBJ loader and the owl mesh under AddressSanitizer and UBSan --------------
+# One small executable, no GL: tests/mesh/*_test.cpp (the CLI's test apart, it runs the GL-linked
+# binary) with the mesh sources and the strict number parser they use. scripts/test.sh configures build-asan with this option and runs ctest -L asan.
+option(CRIMINOWL_ASAN_TESTS "Build criminowl_asan_tests: the mesh and OBJ tests under ASan and UBSan" OFF)
+if(CRIMINOWL_ASAN_TESTS AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  find_package(Threads REQUIRED)
+  file(GLOB CRIMINOWL_ASAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*_test.cpp)
+  list(FILTER CRIMINOWL_ASAN_TEST_SOURCES EXCLUDE REGEX "_cli_test\\.cpp$")
+  # GCC 12 warns maybe-uninitialized inside std::function once instrumented: a false positive of
+  # the sanitizer build only (the normal builds keep the warning).
+  set(CRIMINOWL_ASAN_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  # Catch2's main is not under test: plain -O0 (instrumented at -O1 it alone took four minutes to
+  # compile on the 2-core machine). The test cases are instrumented at -O0 (quick to compile),
+  # the code under test at -O1 (the sanitizers' usual level).
+  add_library(criminowl_asan_main OBJECT main.cpp)
+  target_link_libraries(criminowl_asan_main PRIVATE Catch2::Catch2)
+  target_compile_options(criminowl_asan_main PRIVATE -O0)
+  add_library(criminowl_asan_cases OBJECT ${CRIMINOWL_ASAN_TEST_SOURCES})
+  target_include_directories(criminowl_asan_cases PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(criminowl_asan_cases PRIVATE criminowl::mirror Catch2::Catch2 criminowl_options)
+  target_compile_definitions(criminowl_asan_cases PRIVATE CRIMINOWL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(criminowl_asan_cases PRIVATE -O0 ${CRIMINOWL_ASAN_FLAGS})
+  add_executable(criminowl_asan_tests
+    ${PROJECT_SOURCE_DIR}/harness/io/mesh.cpp ${PROJECT_SOURCE_DIR}/harness/io/obj_io.cpp
+    ${PROJECT_SOURCE_DIR}/harness/owl/owl_mesh.cpp ${PROJECT_SOURCE_DIR}/harness/io/csv.cpp
+    ${PROJECT_SOURCE_DIR}/harness/io/parse_number.cpp ${PROJECT_SOURCE_DIR}/harness/io/atomic_file.cpp
+    ${PROJECT_SOURCE_DIR}/harness/io/interrupt_cleanup.cpp
+    $<TARGET_OBJECTS:criminowl_asan_main> $<TARGET_OBJECTS:criminowl_asan_cases>)
+  target_include_directories(criminowl_asan_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(criminowl_asan_tests PRIVATE criminowl::mirror Catch2::Catch2 Threads::Threads criminowl_options)
+  target_compile_options(criminowl_asan_tests PRIVATE -O1 ${CRIMINOWL_ASAN_FLAGS})
+  target_link_options(criminowl_asan_tests PRIVATE -fsanitize=address,undefined)
+  add_test(NAME "asan: mesh and OBJ tests" COMMAND criminowl_asan_tests "[mesh]")
+  set_tests_properties("asan: mesh and OBJ tests" PROPERTIES LABELS asan
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endif()
