@@ -157,17 +157,7 @@ int run(const Args& args, std::ostream& out) {
     h::GpuRunner gpu(context, library);
     rows = h::check(specs, options, &gpu);
     out << h::format_table(rows);
-    const bool has_gl =
-        std::find(options.backends.begin(), options.backends.end(), h::Backend::Gl) != options.backends.end();
-    const h::Backend sweep_backend = has_gl ? h::Backend::Gl : h::Backend::GlFrag;
-    for (const auto* spec : specs) {
-      if (!spec->sweep_magnitude) continue;
-      h::MagnitudeOptions sweep;
-      sweep.seed = args.seed;
-      out << "\n"
-          << h::format_magnitude_table(*spec, sweep_backend,
-                                       h::precision_vs_magnitude(*spec, sweep_backend, &gpu, sweep));
-    }
+    out << h::format_magnitude_sweeps(specs, options.backends, &gpu, args.seed);
   } else {
     rows = h::check(specs, options, nullptr);
     out << h::format_table(rows);

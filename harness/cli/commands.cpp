@@ -287,18 +287,7 @@ int check(const CheckArgs& args, std::ostream& out) {
     rows = h::check(functions, options, &gpu);
     out << h::format_table(rows);
     // Where float coordinates stop being usable, for the functions of a position (the noise).
-    const h::Backend sweep_backend =
-        std::find(options.backends.begin(), options.backends.end(), h::Backend::Gl) != options.backends.end()
-            ? h::Backend::Gl
-            : h::Backend::GlFrag;
-    for (const auto* spec : functions) {
-      if (!spec->sweep_magnitude) continue;
-      h::MagnitudeOptions sweep;
-      sweep.seed = args.seed;
-      out << "\n"
-          << h::format_magnitude_table(*spec, sweep_backend,
-                                       h::precision_vs_magnitude(*spec, sweep_backend, &gpu, sweep));
-    }
+    out << h::format_magnitude_sweeps(functions, options.backends, &gpu, args.seed);
   } else {
     rows = h::check(functions, options, nullptr);
     out << h::format_table(rows);

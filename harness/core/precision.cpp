@@ -1,6 +1,7 @@
 #include "harness/core/precision.hpp"
 #include "harness/core/float_round.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -75,6 +76,20 @@ std::string format_magnitude_table(const FunctionSpec& spec, Backend backend, co
     out << line;
   }
   return out.str();
+}
+
+std::string format_magnitude_sweeps(const std::vector<const FunctionSpec*>& functions,
+                                    const std::vector<Backend>& backends, GpuRunner* gpu, uint64_t seed) {
+  const bool has_gl = std::find(backends.begin(), backends.end(), Backend::Gl) != backends.end();
+  const Backend backend = has_gl ? Backend::Gl : Backend::GlFrag;
+  std::string out;
+  for (const auto* spec : functions) {
+    if (!spec->sweep_magnitude) continue;
+    MagnitudeOptions sweep;
+    sweep.seed = seed;
+    out += "\n" + format_magnitude_table(*spec, backend, precision_vs_magnitude(*spec, backend, gpu, sweep));
+  }
+  return out;
 }
 
 }  // namespace criminowl::harness

@@ -42,4 +42,10 @@ std::vector<MagnitudeRow> precision_vs_magnitude(const FunctionSpec& spec, Backe
 
 std::string format_magnitude_table(const FunctionSpec& spec, Backend backend, const std::vector<MagnitudeRow>& rows);
 
+// What `check` prints after its table: the magnitude table of each function that asks for a sweep
+// (FunctionSpec::sweep_magnitude), on gl when it is among `backends`, else on gl-frag, each
+// preceded by an empty line. Empty when no function asks.
+std::string format_magnitude_sweeps(const std::vector<const FunctionSpec*>& functions,
+                                    const std::vector<Backend>& backends, GpuRunner* gpu, uint64_t seed);
+
 }  // namespace criminowl::harness

@@ -3,14 +3,13 @@
 // parameter.
 #include <catch2/catch.hpp>
 
-#include <stdlib.h>  // mkdtemp (POSIX)
-
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "harness/core/glsl_signature.hpp"
 #include "harness/core/user_function.hpp"
+#include "tests/support/temp_folder.hpp"
 
 using namespace criminowl::harness;
 namespace fs = std::filesystem;
@@ -18,23 +17,8 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-struct Folder {
-  fs::path root;
-  Folder() {
-    std::string name = (fs::temp_directory_path() / "criminowl-signature-XXXXXX").string();
-    REQUIRE(mkdtemp(name.data()) != nullptr);
-    root = name;
-  }
-  ~Folder() {
-    std::error_code ec;
-    fs::remove_all(root, ec);
-  }
-  fs::path write(const std::string& name, const std::string& text) const {
-    const fs::path path = root / name;
-    fs::create_directories(path.parent_path());
-    std::ofstream(path) << text;
-    return path;
-  }
+struct Folder : criminowl::test::TempFolder {
+  Folder() : TempFolder("criminowl-signature") {}
 };
 
 FunctionSpec load(const fs::path& file, const std::string& function, const std::string& signature = {},

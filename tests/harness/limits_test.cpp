@@ -4,8 +4,6 @@
 // on no disk, image headers without pixels.
 #include <catch2/catch.hpp>
 
-#include <stdlib.h>  // mkdtemp (POSIX)
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -18,6 +16,7 @@
 #include "harness/io/limits.hpp"
 #include "harness/io/obj_io.hpp"
 #include "harness/owl/render_params.hpp"
+#include "tests/support/temp_folder.hpp"
 
 using namespace criminowl::harness;
 namespace fs = std::filesystem;
@@ -25,26 +24,14 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-struct Folder {
-  fs::path root;
-  Folder() {
-    std::string name = (fs::temp_directory_path() / "criminowl-bounds-XXXXXX").string();
-    REQUIRE(mkdtemp(name.data()) != nullptr);
-    root = name;
-  }
-  ~Folder() {
-    std::error_code ec;
-    fs::remove_all(root, ec);
-  }
+// Paths as strings, as the readers take them.
+struct Folder : criminowl::test::TempFolder {
+  Folder() : TempFolder("criminowl-bounds") {}
   std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(root / name, std::ios::binary) << text;
-    return (root / name).string();
+    return TempFolder::write(name, text).string();
   }
-  // A file of `size` bytes that takes no disk: a hole.
   std::string sparse(const std::string& name, std::uintmax_t size) const {
-    std::ofstream(root / name, std::ios::binary).put('x');
-    fs::resize_file(root / name, size);
-    return (root / name).string();
+    return TempFolder::sparse(name, size).string();
   }
 };
 
