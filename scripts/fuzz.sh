@@ -9,6 +9,9 @@
 #   bash scripts/fuzz.sh --long 3600 obj  a long campaign: obj for an hour, inputs up to 64 KiB, its grown
 #                                         corpus kept in build-fuzz/fuzz-corpus/obj for the next campaign
 #   bash scripts/fuzz.sh --build-only     build and replay, no fuzzing
+#   bash scripts/fuzz.sh --record FILE    also write the table as CSV into FILE (target,seconds,
+#                                         executions,exec_per_s,corpus): bench/results/<machine>/fuzz.csv
+#                                         is one, and the README's table of parsers quotes it
 #
 # The committed corpus (tests/fuzz/corpus) is only ever read.
 set -euo pipefail
@@ -18,13 +21,16 @@ all_targets=(csv obj obj_sequence params glsl environment cli)
 seconds=15
 long=0
 build_only=0
+record=
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) seconds="${2:-}"; shift $(( $# > 1 ? 2 : 1 )) ;;
     --long) seconds="${2:-}"; long=1; shift $(( $# > 1 ? 2 : 1 )) ;;
     --build-only) build_only=1; shift ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    --record) record="${2:-}"; shift $(( $# > 1 ? 2 : 1 ))
+      [ -n "$record" ] || { echo "fuzz.sh: --record takes a file name" >&2; exit 2; } ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     -*) echo "fuzz.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
     *)
       if [[ ! " ${all_targets[*]} " == *" $1 "* ]]; then
@@ -63,6 +69,7 @@ trap 'rm -rf "$scratch"' EXIT
 
 failed=()
 rows=()
+csv=()
 for target in "${targets[@]}"; do
   options=()
   if [ "$long" = 1 ]; then
@@ -93,11 +100,17 @@ for target in "${targets[@]}"; do
     grep -E "ERROR: |SUMMARY: |invariant broken|Test unit written to" "$log" | head -8 >&2 || true
   fi
   rows+=("$(printf '%-14s %8s %12s %10s %8s  %s' "$target" "$took" "${runs:-?}" "$rate" "$units" "$result")")
+  csv+=("$target,$took,${runs:-},$([ "$rate" = '?' ] || echo "$rate"),$units")
 done
 
 echo
 printf '%-14s %8s %12s %10s %8s  %s\n' target seconds executions exec/s corpus result
 for row in "${rows[@]}"; do echo "$row"; done
+if [ -n "$record" ] && [ ${#failed[@]} -eq 0 ]; then
+  { echo "target,seconds,executions,exec_per_s,corpus"; printf '%s\n' "${csv[@]}"; } > "$record.tmp"
+  mv "$record.tmp" "$record"
+  echo "fuzz.sh: wrote $record"
+fi
 if [ ${#failed[@]} -gt 0 ]; then
   echo "fuzz.sh: ${failed[*]} failed; the inputs are in $artifacts (docs/fuzzing.md: reproduce, then keep" \
     "the input in tests/fuzz/regressions/<target>/)" >&2

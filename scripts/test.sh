@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Quick start, all tests: installs the dependencies, builds with GCC in CMake's Release (what
 # users build; warnings as errors) and runs the whole ctest suite, GPU tests included (on llvmpipe
-# through EGL when there is no GPU: they never skip); builds with Clang (Release, warnings as
-# errors) and runs its CPU tests; runs the mesh and OBJ tests under ASan and UBSan; checks the
-# formatting; installs the package, moves it, and builds the downstream examples against it.
+# through EGL when there is no GPU: they never skip); builds everything with Clang under ASan and
+# UBSan (warnings as errors) and runs the whole suite there (docs/sanitizers.md says which GPU
+# cases it leaves out, and why); fuzzes each parser for a bounded time; checks the formatting;
+# installs the package, moves it, and builds the downstream examples against it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$(date +%s)
@@ -22,14 +23,12 @@ stage "gcc release build (warnings as errors)"
 bash scripts/build.sh build -DCRIMINOWL_REQUIRE_PYTHON=ON
 stage "tests"
 ctest --test-dir build --output-on-failure -j "$jobs"
-stage "clang release build (warnings as errors) and its cpu tests"
-bash scripts/build.sh build-clang -DCMAKE_CXX_COMPILER=clang++ -DCRIMINOWL_BUILD_BENCH=OFF -DCRIMINOWL_BUILD_PYTHON=OFF
-ctest --test-dir build-clang --output-on-failure -j "$jobs" -L cpu
-stage "sanitizers: the OBJ loader and the owl mesh under AddressSanitizer and UBSan"
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCRIMINOWL_WERROR=ON \
-  -DCRIMINOWL_BUILD_BENCH=OFF -DCRIMINOWL_ASAN_TESTS=ON > build-asan.configure.log 2>&1 || { cat build-asan.configure.log; exit 1; }
-cmake --build build-asan -j "$jobs" --target criminowl_asan_tests
-ctest --test-dir build-asan -L asan --output-on-failure
+stage "clang build (warnings as errors) under ASan and UBSan, and the whole suite under them (docs/sanitizers.md)"
+cmake -S . -B build-asan -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCRIMINOWL_WERROR=ON \
+  -DCRIMINOWL_SANITIZE=ON -DCRIMINOWL_BUILD_BENCH=OFF -DCRIMINOWL_BUILD_PYTHON=OFF > build-asan.configure.log 2>&1 ||
+  { cat build-asan.configure.log; exit 1; }
+cmake --build build-asan -j "$jobs"
+ctest --test-dir build-asan --output-on-failure -j "$jobs"
 stage "fuzzing: each parser's libFuzzer target for 15 s (docs/fuzzing.md)"
 bash scripts/fuzz.sh
 stage "install, move, and build the downstream examples"

@@ -41,6 +41,10 @@ if(CRIMINOWL_BUILD_HARNESS AND CRIMINOWL_BUILD_CLI)
   add_test(NAME "docs: functions.md matches the registry"
     COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/gen_functions.py $<TARGET_FILE:criminowl> --check)
   set_tests_properties("docs: functions.md matches the registry" PROPERTIES LABELS cpu)
+  # The README's table of parsers: limits.hpp, the recorded fuzz run and the CLI's own answers.
+  add_test(NAME "docs: the README's table of parsers matches the limits and the CLI"
+    COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/gen_parser_table.py $<TARGET_FILE:criminowl> --check)
+  set_tests_properties("docs: the README's table of parsers matches the limits and the CLI" PROPERTIES LABELS gpu)
   foreach(test_source ${CRIMINOWL_TEST_SOURCES})
     get_filename_component(test_name ${test_source} NAME_WE)
     get_filename_component(test_dir ${test_source} DIRECTORY)
@@ -94,42 +98,4 @@ if(CRIMINOWL_SANITIZE)
   if(TEST harness/isolated_test)
     set_property(TEST harness/isolated_test APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=${CRIMINOWL_ASAN_OPTIONS}:handle_segv=0")
   endif()
-endif()
-
-# ---- sanitizer job: the OBJ loader and the owl mesh under AddressSanitizer and UBSan --------------
-# One small executable, no GL: tests/mesh/*_test.cpp (the CLI's test apart, it runs the GL-linked
-# binary) with the mesh sources and the strict number parser they use. scripts/test.sh configures build-asan with this option and runs ctest -L asan.
-option(CRIMINOWL_ASAN_TESTS "Build criminowl_asan_tests: the mesh and OBJ tests under ASan and UBSan" OFF)
-if(CRIMINOWL_ASAN_TESTS AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  find_package(Threads REQUIRED)
-  file(GLOB CRIMINOWL_ASAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*_test.cpp)
-  list(FILTER CRIMINOWL_ASAN_TEST_SOURCES EXCLUDE REGEX "_cli_test\\.cpp$")
-  # GCC 12 warns maybe-uninitialized inside std::function once instrumented: a false positive of
-  # the sanitizer build only (the normal builds keep the warning).
-  set(CRIMINOWL_ASAN_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
-  # Catch2's main is not under test: plain -O0 (instrumented at -O1 it alone took four minutes to
-  # compile on the 2-core machine). The test cases are instrumented at -O0 (quick to compile),
-  # the code under test at -O1 (the sanitizers' usual level).
-  add_library(criminowl_asan_main OBJECT main.cpp)
-  target_link_libraries(criminowl_asan_main PRIVATE Catch2::Catch2)
-  target_compile_options(criminowl_asan_main PRIVATE -O0)
-  add_library(criminowl_asan_cases OBJECT ${CRIMINOWL_ASAN_TEST_SOURCES})
-  target_include_directories(criminowl_asan_cases PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(criminowl_asan_cases PRIVATE criminowl::mirror Catch2::Catch2 criminowl_options)
-  target_compile_definitions(criminowl_asan_cases PRIVATE CRIMINOWL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_compile_options(criminowl_asan_cases PRIVATE -O0 ${CRIMINOWL_ASAN_FLAGS})
-  add_executable(criminowl_asan_tests
-    ${PROJECT_SOURCE_DIR}/harness/io/mesh.cpp ${PROJECT_SOURCE_DIR}/harness/io/obj_io.cpp
-    ${PROJECT_SOURCE_DIR}/harness/owl/owl_mesh.cpp ${PROJECT_SOURCE_DIR}/harness/io/csv.cpp
-    ${PROJECT_SOURCE_DIR}/harness/io/parse_number.cpp ${PROJECT_SOURCE_DIR}/harness/io/atomic_file.cpp
-    ${PROJECT_SOURCE_DIR}/harness/io/interrupt_cleanup.cpp
-    $<TARGET_OBJECTS:criminowl_asan_main> $<TARGET_OBJECTS:criminowl_asan_cases>)
-  target_include_directories(criminowl_asan_tests PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(criminowl_asan_tests PRIVATE criminowl::mirror Catch2::Catch2 Threads::Threads criminowl_options)
-  target_compile_options(criminowl_asan_tests PRIVATE -O1 ${CRIMINOWL_ASAN_FLAGS})
-  target_link_options(criminowl_asan_tests PRIVATE -fsanitize=address,undefined)
-  add_test(NAME "asan: mesh and OBJ tests" COMMAND criminowl_asan_tests "[mesh]")
-  set_tests_properties("asan: mesh and OBJ tests" PROPERTIES LABELS asan
-    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endif()

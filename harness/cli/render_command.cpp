@@ -15,6 +15,7 @@
 #include "harness/core/gl_context.hpp"
 #include "harness/io/atomic_file.hpp"
 #include "harness/io/image_io.hpp"
+#include "harness/io/limits.hpp"
 #include "harness/io/obj_io.hpp"
 #include "harness/owl/owl_mesh.hpp"
 #include "harness/core/shader.hpp"
@@ -127,6 +128,11 @@ int render(const RenderArgs& args, std::ostream& out) {
   if (!parent.empty() && !fs::is_directory(parent))
     throw UsageError("--out: the directory " + parent.string() + " does not exist");
   if (fs::is_directory(args.out)) throw UsageError("--out: " + args.out + " is a directory");
+  // The render limit (harness/io/limits.hpp) at one sample a pixel, before the scene is prepared;
+  // the renderer checks it again with the samples the device grants --msaa.
+  if (uint64_t(args.width) * uint64_t(args.height) > h::limits::kRenderSamples)
+    throw UsageError("--width x --height: " + std::to_string(args.width) + " x " + std::to_string(args.height) +
+                     " is more than the render limit of " + std::to_string(h::limits::kRenderSamples) + " samples");
 
   const auto mesh_start = Clock::now();
   Scene scene = resolve_scene(args.scene);

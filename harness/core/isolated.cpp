@@ -14,6 +14,9 @@
 #include <unistd.h>
 #define CRIMINOWL_HAS_FORK 1
 #endif
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 
 namespace criminowl::harness {
 
@@ -99,6 +102,7 @@ std::string seconds_text(double s) {
 Payload run_isolated(const std::function<Payload()>& work, double timeout_seconds, const std::string& what) {
   if (!(timeout_seconds > 0) || !std::isfinite(timeout_seconds))
     throw std::invalid_argument("the timeout of " + what + " must be a positive number of seconds");
+  const pid_t parent = ::getpid();
   int fds[2];
   if (::pipe(fds) != 0) throw IsolationError(what + ": cannot make a pipe: " + std::strerror(errno));
   const pid_t child = ::fork();
@@ -109,6 +113,19 @@ Payload run_isolated(const std::function<Payload()>& work, double timeout_second
   }
   if (child == 0) {
     ::close(fds[0]);
+    // The parent's SIGINT and SIGTERM handler (harness/io/interrupt_cleanup.hpp) removes the
+    // parent's temporary files: the child's signals end the child alone.
+    ::signal(SIGINT, SIG_DFL);
+    ::signal(SIGTERM, SIG_DFL);
+#ifdef __linux__
+    // A parent that dies (killed, or ended by a signal the child did not get) takes the child with
+    // it, instead of leaving a shader that never ends running on its own. The parent may have died
+    // before the request was made: then the child has been handed to another process.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(4);
+#else
+    (void)parent;
+#endif
     std::string answer;
     try {
       answer = encode(work());
@@ -151,6 +168,9 @@ Payload run_isolated(const std::function<Payload()>& work, double timeout_second
   if (timed_out)
     throw IsolationError(what + " did not finish within " + seconds_text(timeout_seconds) +
                          " s (--timeout) and was stopped: a shader that never ends?");
+  if (WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM))
+    throw IsolationError(what + " was interrupted (signal " + std::to_string(WTERMSIG(status)) + ", " +
+                         strsignal(WTERMSIG(status)) + ")");
   if (WIFSIGNALED(status))
     throw IsolationError(what + " crashed (signal " + std::to_string(WTERMSIG(status)) + ", " +
                          strsignal(WTERMSIG(status)) + ") in its own process: the driver or the shader failed");

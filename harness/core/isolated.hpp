@@ -4,7 +4,8 @@
 // child (which makes its own GL context: the parent must not have one, since a context does not
 // survive fork), and reads the child's results back through a pipe while a deadline runs. Past
 // the deadline the child is killed and IsolationError names the timeout; a child that dies of a
-// signal is reported with it, and the parent, with everything it holds, is unaffected.
+// signal is reported with it, and the parent, with everything it holds, is unaffected. The child
+// ends on SIGINT and SIGTERM without the parent's handlers, and (Linux) dies with its parent.
 //
 //   Payload got = run_isolated([&] { Payload p; p.arrays.push_back(evaluate(...)); return p; },
 //                              60.0, "falloff on gl");

@@ -22,6 +22,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -237,13 +238,29 @@ ValueType value_type() {
   return {glsl_traits<X>::kind, glsl_traits<X>::n};
 }
 
+// One input component as the argument's scalar. An int or uint argument travels in the float array
+// of the cpu32 path, where INT_MAX and UINT_MAX round up to 2^31 and 2^32: converting those to the
+// integer is undefined behaviour, so the value is clamped to the type's range first, which gives
+// back the intended INT_MAX or UINT_MAX.
+template <class E, class S>
+E load_scalar(S value) {
+  if constexpr (std::is_integral_v<E> && std::is_floating_point_v<S>) {
+    const double v = double(value);
+    if (!(v > double(std::numeric_limits<E>::min()))) return std::numeric_limits<E>::min();  // NaN too
+    if (v >= double(std::numeric_limits<E>::max())) return std::numeric_limits<E>::max();
+    return E(v);
+  } else {
+    return E(value);
+  }
+}
+
 template <class V, class S>
 V load(const S* in, int& at) {
   if constexpr (std::is_arithmetic_v<V>) {
-    return V(in[at++]);
+    return load_scalar<V>(in[at++]);
   } else {
     V v;
-    for (int i = 0; i < V::length(); ++i) v[i] = typename V::value_type(in[at++]);
+    for (int i = 0; i < V::length(); ++i) v[i] = load_scalar<typename V::value_type>(in[at++]);
     return v;
   }
 }

@@ -5,14 +5,17 @@
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   message(FATAL_ERROR "criminowl: CRIMINOWL_SANITIZE needs GCC or Clang (got ${CMAKE_CXX_COMPILER_ID})")
 endif()
-set(CRIMINOWL_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+# float-cast-overflow (a float to int conversion out of range) is in Clang's "undefined", not GCC's:
+# named, so that both compilers check it.
+set(CRIMINOWL_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+  -fno-omit-frame-pointer)
 # -O1 and -g1 (after the build type's flags, so they win): the sanitizers' usual level and the line
 # tables their reports need; against -O2 -g this halves the build on two cores.
 add_compile_options(${CRIMINOWL_SANITIZER_FLAGS} -O1 -g1
   # GCC 12 warns maybe-uninitialized inside std::function and std::optional once instrumented: a
   # false positive of the sanitized build only (the normal builds keep the warning).
   $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
-add_link_options(-fsanitize=address,undefined)
+add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 
 # The sanitizers' run-time options for every test of the calling directory (set_tests_properties
 # reaches only the tests of its own directory: each CMakeLists.txt that adds tests calls this at its

@@ -100,4 +100,11 @@ TEST_CASE("render cli: bad requests exit 2 naming the problem and write nothing"
     CHECK_THAT(run.err, Contains(message));
     CHECK(dir.files() == std::set<std::string>{"bad.json", "broken.json"});
   }
+  // Past the render limit (2^27 samples) at one sample a pixel: refused before the scene is made.
+  const auto huge = run_cli(dir, "render --width 16384 --height 16384 --out owl.png");
+  CHECK(huge.code == 2);
+  CHECK_THAT(huge.err,
+             Contains("--width x --height: 16384 x 16384 is more than the render limit of 134217728 samples"));
+  CHECK_THAT(huge.err, !Contains("render: environment"));  // nothing was prepared
+  CHECK(dir.files() == std::set<std::string>{"bad.json", "broken.json"});
 }
