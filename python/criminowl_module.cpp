@@ -26,6 +26,7 @@
 #include "harness/core/registry.hpp"
 #include "harness/core/shader.hpp"
 #include "harness/core/user_function.hpp"
+#include "harness/core/vk_context.hpp"
 #include "python/gpu_worker.hpp"
 #include "python/numpy_columns.hpp"
 
@@ -68,9 +69,13 @@ std::vector<h::Backend> to_backends(py::handle backends, const std::vector<h::Ba
   return out;
 }
 
-bool any_gl(const std::vector<h::Backend>& backends) {
-  return std::any_of(backends.begin(), backends.end(), h::backend_needs_gl);
+bool any_gpu(const std::vector<h::Backend>& backends) {
+  return std::any_of(backends.begin(), backends.end(), h::backend_is_gpu);
 }
+
+// The library's four backends, without probing for Vulkan.
+const std::vector<h::Backend> kFourBackends = {h::Backend::Cpu64, h::Backend::Cpu32, h::Backend::Gl,
+                                               h::Backend::GlFrag};
 
 const h::FunctionSpec& library_function(const std::string& name) {
   if (const auto* spec = h::library_registry().find(name)) return *spec;
@@ -95,10 +100,10 @@ h::FunctionSpec resolve(const std::string& name, const std::optional<fs::path>& 
 void refuse_cpu_without_mirror(const h::FunctionSpec& spec, const std::vector<h::Backend>& backends) {
   if (spec.has_mirror()) return;
   for (const h::Backend b : backends)
-    if (!h::backend_needs_gl(b))
+    if (!h::backend_is_gpu(b))
       throw std::invalid_argument(spec.name +
-                                  " is read from its GLSL and has no C++ mirror: it runs on gl and "
-                                  "gl-frag, not on " +
+                                  " is read from its GLSL and has no C++ mirror: it runs on gl, "
+                                  "gl-frag and vk, not on " +
                                   h::backend_name(b));
 }
 
@@ -172,7 +177,7 @@ py::array eval(const std::string& name, py::handle inputs, const std::string& ba
   std::vector<double> out;
   {
     const py::gil_scoped_release release;
-    if (h::backend_needs_gl(backend)) {
+    if (h::backend_is_gpu(backend)) {
       GpuWorker::instance().run(spec, [&](h::GpuRunner& gpu) { out = h::evaluate(spec, backend, in, &gpu); });
     } else {
       out = h::evaluate(spec, backend, in, nullptr);
@@ -194,14 +199,14 @@ py::list check_against_expected(const std::string& name, py::handle inputs, py::
                                 ") has no registered tolerance: give one, for example tolerance=\"ulp:4,abs:1e-6\"");
   const h::Tolerance tol = tolerance ? h::parse_tolerance(*tolerance) : spec.error_tolerance;
   const std::vector<h::Backend> chosen =
-      to_backends(backends, spec.has_mirror() ? h::all_backends() : std::vector{h::Backend::Gl, h::Backend::GlFrag});
+      to_backends(backends, spec.has_mirror() ? kFourBackends : std::vector{h::Backend::Gl, h::Backend::GlFrag});
   refuse_cpu_without_mirror(spec, chosen);
   const h::InputSet in = h::inputs_from_columns(spec, criminowl::python::columns_from_mapping(spec, inputs));
   const std::vector<double> want = criminowl::python::expected_values(spec, expected, in.size());
   std::vector<h::CheckRow> rows;
   {
     const py::gil_scoped_release release;
-    if (any_gl(chosen)) {
+    if (any_gpu(chosen)) {
       GpuWorker::instance().run(
           spec, [&](h::GpuRunner& gpu) { rows = h::check_expected(spec, in, want, tol, chosen, &gpu); });
     } else {
@@ -241,11 +246,11 @@ py::list check_library(py::handle name, const std::optional<std::string>& tolera
   h::CheckOptions options;
   options.inputs.random = samples;
   options.inputs.seed = seed;
-  options.backends = to_backends(backends, h::all_backends());
+  options.backends = to_backends(backends, backends.is_none() ? h::default_backends() : kFourBackends);
   std::vector<h::CheckRow> rows;
   {
     const py::gil_scoped_release release;
-    if (any_gl(options.backends)) {
+    if (any_gpu(options.backends)) {
       GpuWorker::instance().run_library([&](h::GpuRunner& gpu) { rows = h::check(pointers, options, &gpu); });
     } else {
       rows = h::check(pointers, options, nullptr);
@@ -301,7 +306,7 @@ name      a library function (see functions()), or with source= the GLSL functio
 inputs    a dict from input column name to a 1-D array of N values; a vector argument may also be
           given by its name as an (N, k) array ("p": shape (N, 3) is p.x, p.y, p.z). Floats are
           rounded to float32, as the shader receives them; int and uint columns must hold integers.
-backend   "gl" (default), "gl-frag", "cpu32" or "cpu64" (a GLSL source: gl and gl-frag only)
+backend   "gl" (default), "gl-frag", "vk", "cpu32" or "cpu64" (a GLSL source: the GPU ones only)
 source    path (str or os.PathLike) of your GLSL file; its #includes resolve against its own
           directory, then include_dirs, then criminowl's GLSL library
 include_dirs  directories searched for the source's #includes
@@ -324,7 +329,8 @@ evaluated at `inputs` (as eval takes them) and compared with `expected` (shape (
 reference, in float64). `tolerance` is required for a GLSL source and defaults to the registered one
 for a library function. An expected NaN or Inf is met by the same NaN or Inf only.
 
-backends  a list of backend names: all four by default, gl and gl-frag for a GLSL source
+backends  a list of backend names. By default: for library functions, the four and vk where a
+          Vulkan device exists; against expected values, the four (gl and gl-frag for a GLSL source)
 samples, seed  the generated samples (without expected only)
 
 Returns a list of dicts, one per function and backend: function, backend, reference ("cpu64" or
@@ -351,8 +357,16 @@ PYBIND11_MODULE(criminowl, m) {
         for (const h::Backend b : h::all_backends()) names.push_back(h::backend_name(b));
         return names;
       },
-      "The backend names: cpu64, cpu32, gl, gl-frag.");
+      "The backend names: cpu64, cpu32, gl, gl-frag, vk (vk needs a Vulkan device: vulkan()).");
   m.def("renderer", &renderer, "The GL context's renderer, version and platform (makes the context).");
+  m.def(
+      "vulkan",
+      []() -> py::object {
+        const std::string why = h::vulkan_unavailable_reason();
+        if (!why.empty()) return py::none();
+        return py::str(h::shared_vulkan_device().info().describe());
+      },
+      "The Vulkan device of the vk backend, \"<name> | Vulkan <version> | <driver>\", or None without one.");
   m.def("eval", &eval, kEvalDoc, py::arg("name"), py::arg("inputs"), py::arg("backend") = "gl",
         py::arg("source") = py::none(), py::arg("include_dirs") = py::tuple(), py::arg("signature") = py::none());
   m.def("check", &check, kCheckDoc, py::arg("name") = py::none(), py::arg("inputs") = py::none(),

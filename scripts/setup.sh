@@ -10,6 +10,7 @@ packages=(
   libcli11-dev glslang-tools libbenchmark-dev
   nlohmann-json3-dev xvfb xauth libimgui-dev python3-matplotlib python3-numpy
   glslang-dev pybind11-dev python3-dev python3-pytest python3-mpmath
+  libvulkan-dev mesa-vulkan-drivers spirv-tools vulkan-tools
 )
 
 missing=()

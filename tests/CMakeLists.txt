@@ -29,7 +29,7 @@ if(CRIMINOWL_BUILD_HARNESS AND CRIMINOWL_BUILD_CLI)
     # (the C++ mirror under UBSan); its GPU cases compare JIT-compiled GLSL, which no sanitizer
     # sees, through the engine path these already cover, at 19 minutes of the two cores (render_test
     # alone up to 3.5: docs/sanitizers.md).
-    set(CRIMINOWL_SANITIZED_GPU_FILES eval_test source_cli_test bake_cli_test render_cli_test signal_cli_test
+    set(CRIMINOWL_SANITIZED_GPU_FILES vk_context_test vk_cli_test eval_test source_cli_test bake_cli_test render_cli_test signal_cli_test
       ibl_command_test pipeline_test context_test shader_test user_function_test precision_test bake_test ao_test
       gbuffer_test tess_pipeline_test demo_test gradientnoise_test)
     # Left out there: the count of 4 million tessellated primitives. Mesa's tessellator grows its
@@ -52,9 +52,14 @@ if(CRIMINOWL_BUILD_HARNESS AND CRIMINOWL_BUILD_CLI)
     file(READ ${test_source} test_text)
     set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${test_source})
     string(FIND "${test_text}" "[gpu]" test_gpu)
+    string(FIND "${test_text}" "[vk]" test_vk)
     set(test_label cpu)
     if(NOT test_gpu EQUAL -1)
       set(test_label gpu)
+    endif()
+    # The vk backend's tests: labelled vk (ctest -L vk), and gpu, since they need a device too.
+    if(NOT test_vk EQUAL -1)
+      set(test_label "gpu;vk")
     endif()
     set(test_filter "[#${test_name}]~[.]")
     if(CRIMINOWL_SANITIZE AND test_label STREQUAL "gpu")
@@ -65,7 +70,7 @@ if(CRIMINOWL_BUILD_HARNESS AND CRIMINOWL_BUILD_CLI)
       string(APPEND test_filter "${CRIMINOWL_SANITIZED_SKIP_${test_name}}")
     endif()
     add_test(NAME "${test_topic}/${test_name}" COMMAND criminowl_tests --filenames-as-tags "${test_filter}")
-    set_tests_properties("${test_topic}/${test_name}" PROPERTIES LABELS ${test_label})
+    set_tests_properties("${test_topic}/${test_name}" PROPERTIES LABELS "${test_label}")
   endforeach()
 endif()
 add_subdirectory(shader_check)

@@ -57,7 +57,8 @@ void add_options(CLI::App& app, Args& args) {
   app.add_option("--glsl-dir", args.glsl_dirs, "A directory of your GLSL, searched after criminowl's (repeatable)")
       ->allow_extra_args(false);
   // One value per --backend (repeat it, or separate with commas), so that it cannot swallow names.
-  app.add_option("--backend,-b", args.backends, "cpu64, cpu32, gl, gl-frag (default: all)")
+  app.add_option("--backend,-b", args.backends,
+                 "cpu64, cpu32, gl, gl-frag, vk (default: all, vk where a Vulkan device exists)")
       ->allow_extra_args(false)
       ->delimiter(',');
   app.add_option("--samples,-n", args.samples, "Seeded random samples per function")
@@ -104,12 +105,17 @@ std::vector<h::FunctionSpec> select_functions(const h::Registry& registry, const
 }
 
 std::vector<h::Backend> select_backends(const std::vector<std::string>& names) {
-  if (names.empty()) return h::all_backends();
+  if (names.empty()) {
+    std::string note;
+    auto backends = h::default_backends(&note);
+    if (!note.empty()) std::cerr << "note: " << note << '\n';
+    return backends;
+  }
   std::vector<h::Backend> backends;
   for (const auto& name : names) {
     const auto backend = h::parse_backend(name);
     if (!backend)
-      throw std::invalid_argument("unknown backend \"" + name + "\" (expected cpu64, cpu32, gl or gl-frag)");
+      throw std::invalid_argument("unknown backend \"" + name + "\" (expected cpu64, cpu32, gl, gl-frag or vk)");
     if (std::find(backends.begin(), backends.end(), *backend) == backends.end()) backends.push_back(*backend);
   }
   return backends;
@@ -151,13 +157,11 @@ int run(const Args& args, std::ostream& out) {
   if (!args.csv.empty()) csv.emplace(args.csv);  // so does a bad CSV path
 
   std::vector<h::CheckRow> rows;
-  if (std::any_of(options.backends.begin(), options.backends.end(), h::backend_needs_gl)) {
-    auto& context = h::shared_headless_context();
-    out << "renderer: " << context.describe() << std::endl;  // shown before the long run
-    h::GpuRunner gpu(context, library);
-    rows = h::check(specs, options, &gpu);
+  if (std::any_of(options.backends.begin(), options.backends.end(), h::backend_is_gpu)) {
+    const auto gpu = h::make_gpu_runner(options.backends, library, out);  // the devices, before the long run
+    rows = h::check(specs, options, gpu.get());
     out << h::format_table(rows);
-    out << h::format_magnitude_sweeps(specs, options.backends, &gpu, args.seed);
+    out << h::format_magnitude_sweeps(specs, options.backends, gpu.get(), args.seed);
   } else {
     rows = h::check(specs, options, nullptr);
     out << h::format_table(rows);
@@ -178,7 +182,7 @@ int main(int argc, char** argv) {
     std::cerr << program << ": error: " << message << '\n';
     return exit_error;
   };
-  CLI::App app{"Check the registered shader functions against their C++ mirrors on cpu64, cpu32, gl and gl-frag.",
+  CLI::App app{"Check the registered shader functions against their C++ mirrors on cpu64, cpu32, gl, gl-frag and vk.",
                program};
   Args args;
   add_options(app, args);

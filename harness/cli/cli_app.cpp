@@ -46,7 +46,7 @@ CLI::App* add_eval_command(CLI::App& app, EvalArgs& eval_args) {
                               "List the functions: name, input columns, output columns, summary (TAB separated)");
   eval->add_option("function", eval_args.function, "The function to evaluate")->excludes(list);
   eval->add_option("--backend,-b", eval_args.backend,
-                   "cpu64, cpu32, gl or gl-frag (default: cpu64, or gl for a --source function)")
+                   "cpu64, cpu32, gl, gl-frag or vk (default: cpu64, or gl for a --source function)")
       ->excludes(list);
   eval->add_option("--in,-i", eval_args.in, "Input CSV: a header naming the input columns, then rows; - is stdin")
       ->capture_default_str()
@@ -67,7 +67,9 @@ CLI::App* add_check_command(CLI::App& app, CheckArgs& check_args) {
       ->check(kUnsigned);
   check->add_option("--seed", check_args.seed, "Seed of the random samples")->capture_default_str()->check(kUnsigned);
   // One value per --backend (repeat it, or separate with commas), so that it cannot swallow names.
-  check->add_option("--backend,-b", check_args.backends, "cpu64, cpu32, gl, gl-frag (default: all)")
+  check
+      ->add_option("--backend,-b", check_args.backends,
+                   "cpu64, cpu32, gl, gl-frag, vk (default: all, vk where a Vulkan device exists)")
       ->allow_extra_args(false)
       ->delimiter(',');
   check->add_option("--csv", check_args.csv, "Also write the table as CSV to this file (- is stdout)");
@@ -77,6 +79,9 @@ CLI::App* add_check_command(CLI::App& app, CheckArgs& check_args) {
   check->add_option("--tolerance,-t", check_args.tolerance,
                     "ulp:N, abs:X or rel:X, or several joined by commas (a sample passes when one holds); "
                     "overrides the function's own");
+  check->add_flag("--differential", check_args.differential,
+                  "Compare the GL and Vulkan paths with each other (gl or gl-frag against vk, default: those "
+                  "backends), list the inputs where they disagree beyond the tolerance, and exit 1 when any does");
   add_source_options(check, check_args.source);
   return check;
 }

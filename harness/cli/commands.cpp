@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
+#include <sstream>
 
 #include "harness/io/atomic_file.hpp"
 #include "harness/io/csv.hpp"
@@ -18,6 +20,7 @@
 #include "harness/core/shader.hpp"
 #include "harness/core/isolated.hpp"
 #include "harness/core/user_function.hpp"
+#include "harness/core/vk_context.hpp"
 
 namespace criminowl::cli {
 
@@ -52,9 +55,23 @@ h::Backend to_backend(const std::string& name) {
 
 // A function read from GLSL runs on the GPU only.
 void require_backend(const h::FunctionSpec& spec, h::Backend backend) {
-  if (!spec.has_mirror() && !h::backend_needs_gl(backend))
+  if (!spec.has_mirror() && !h::backend_is_gpu(backend))
     throw UsageError(spec.name + " was read from its GLSL and has no C++ mirror: " + h::backend_name(backend) +
-                     " needs one (use --backend gl or gl-frag)");
+                     " needs one (use --backend gl, gl-frag or vk)");
+}
+
+bool any_gpu(const std::vector<h::Backend>& backends) {
+  return std::any_of(backends.begin(), backends.end(), h::backend_is_gpu);
+}
+
+// make_gpu_runner, with a missing Vulkan driver as a usage error of --backend vk.
+std::unique_ptr<h::GpuRunner> make_gpu(const std::vector<h::Backend>& backends, const h::ShaderLibrary& library,
+                                       std::ostream& out) {
+  try {
+    return h::make_gpu_runner(backends, library, out);
+  } catch (const h::VulkanUnavailable& e) {
+    throw UsageError(std::string("--backend vk: ") + e.what());
+  }
 }
 
 // Each field becomes the float (or int, or uint) the shader receives, parsed from its text once,
@@ -145,22 +162,25 @@ int eval(const EvalArgs& args) {
   std::vector<double> results;
   if (inputs.size() == 0) {
     // Nothing to evaluate: the header alone is the answer, on any backend.
-  } else if (h::backend_needs_gl(backend) && !spec.has_mirror()) {
-    // A user's shader runs under the watchdog, in a child process of its own.
+  } else if (h::backend_is_gpu(backend) && !spec.has_mirror()) {
+    // A user's shader runs under the watchdog, in a child process of its own (which makes the GL
+    // context or the Vulkan device: neither survives a fork).
     const auto payload = h::run_isolated(
         [&] {
           const h::ShaderLibrary library;
-          h::GpuRunner gpu(h::shared_headless_context(), library);
+          std::ostringstream devices;
+          const auto gpu = make_gpu({backend}, library, devices);
           h::Payload p;
-          p.arrays.push_back(h::evaluate(spec, backend, inputs, &gpu));
+          p.arrays.push_back(h::evaluate(spec, backend, inputs, gpu.get()));
           return p;
         },
         args.source.timeout, spec.name + " on " + h::backend_name(backend));
     results = payload.arrays.at(0);
-  } else if (h::backend_needs_gl(backend)) {
+  } else if (h::backend_is_gpu(backend)) {
     const h::ShaderLibrary library;
-    h::GpuRunner gpu(h::shared_headless_context(), library);
-    results = h::evaluate(spec, backend, inputs, &gpu);
+    std::ostringstream devices;  // eval's output is the results alone
+    const auto gpu = make_gpu({backend}, library, devices);
+    results = h::evaluate(spec, backend, inputs, gpu.get());
   } else {
     results = h::evaluate(spec, backend, inputs, nullptr);
   }
@@ -200,21 +220,21 @@ int check_expected(const CheckArgs& args, std::vector<h::Backend> backends, std:
     // are GPU ones); the comparison is made here.
     const auto payload = h::run_isolated(
         [&] {
-          auto& context = h::shared_headless_context();
           const h::ShaderLibrary library;
-          h::GpuRunner gpu(context, library);
+          std::ostringstream devices;
+          const auto gpu = make_gpu(backends, library, devices);
           h::Payload p;
-          p.texts.push_back(context.describe());
+          p.texts.push_back(devices.str());
           for (const auto backend : backends) {
-            gpu.prepare(spec, backend);
+            gpu->prepare(spec, backend);
             const auto start = std::chrono::steady_clock::now();
-            p.arrays.push_back(h::evaluate(spec, backend, inputs, &gpu));
+            p.arrays.push_back(h::evaluate(spec, backend, inputs, gpu.get()));
             p.arrays.push_back({std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
           }
           return p;
         },
         args.source.timeout, spec.name + " (" + args.source.file + ") on the GPU");
-    out << "renderer: " << payload.texts.at(0) << std::endl;
+    out << payload.texts.at(0) << std::flush;
     std::vector<std::vector<double>> outputs;
     std::vector<double> seconds;
     for (size_t b = 0; b < backends.size(); ++b) {
@@ -222,12 +242,10 @@ int check_expected(const CheckArgs& args, std::vector<h::Backend> backends, std:
       seconds.push_back(payload.arrays.at(2 * b + 1).at(0));
     }
     rows = h::compare_expected(spec, inputs, expected, tolerance, backends, outputs, seconds);
-  } else if (std::any_of(backends.begin(), backends.end(), h::backend_needs_gl)) {
-    auto& context = h::shared_headless_context();
-    out << "renderer: " << context.describe() << std::endl;
+  } else if (any_gpu(backends)) {
     const h::ShaderLibrary library;
-    h::GpuRunner gpu(context, library);
-    rows = h::check_expected(spec, inputs, expected, tolerance, backends, &gpu);
+    const auto gpu = make_gpu(backends, library, out);
+    rows = h::check_expected(spec, inputs, expected, tolerance, backends, gpu.get());
   } else {
     rows = h::check_expected(spec, inputs, expected, tolerance, backends, nullptr);
   }
@@ -274,20 +292,35 @@ int check(const CheckArgs& args, std::ostream& out) {
   h::CheckOptions options;
   options.inputs.random = args.samples;
   options.inputs.seed = args.seed;
-  if (!backends.empty()) options.backends = backends;
+  if (args.differential) {
+    if (!args.expected.empty() || !args.source.file.empty())
+      throw UsageError(
+          "--differential compares the library's functions on two GPU paths: not with --expected or --source");
+    if (backends.empty()) backends = {h::Backend::Gl, h::Backend::Vk};
+    const bool gl = std::any_of(backends.begin(), backends.end(), h::backend_needs_gl);
+    if (!gl || std::find(backends.begin(), backends.end(), h::Backend::Vk) == backends.end())
+      throw UsageError("--differential needs vk and gl or gl-frag among the backends");
+  }
+  if (!backends.empty()) {
+    options.backends = backends;
+  } else {
+    std::string note;
+    options.backends = h::default_backends(&note);
+    if (!note.empty()) std::cerr << "criminowl: note: " << note << '\n';
+  }
   std::optional<h::AtomicFile> csv;
   if (!args.csv.empty()) csv.emplace(args.csv);  // before the run: a bad path fails in seconds
 
   std::vector<h::CheckRow> rows;
-  if (std::any_of(options.backends.begin(), options.backends.end(), h::backend_needs_gl)) {
-    auto& context = h::shared_headless_context();
-    out << "renderer: " << context.describe() << std::endl;  // shown before the long run
+  std::vector<h::DifferentialRow> differential;
+  if (any_gpu(options.backends)) {
     const h::ShaderLibrary library;
-    h::GpuRunner gpu(context, library);
-    rows = h::check(functions, options, &gpu);
+    const auto gpu = make_gpu(options.backends, library, out);  // the devices, named before the long run
+    rows = h::check(functions, options, gpu.get(), &differential);
     out << h::format_table(rows);
+    out << h::format_differential(differential, args.differential);
     // Where float coordinates stop being usable, for the functions of a position (the noise).
-    out << h::format_magnitude_sweeps(functions, options.backends, &gpu, args.seed);
+    out << h::format_magnitude_sweeps(functions, options.backends, gpu.get(), args.seed);
   } else {
     rows = h::check(functions, options, nullptr);
     out << h::format_table(rows);
@@ -296,7 +329,10 @@ int check(const CheckArgs& args, std::ostream& out) {
     csv->stream() << h::format_csv(rows);
     csv->commit();
   }
-  const bool pass = std::all_of(rows.begin(), rows.end(), [](const h::CheckRow& row) { return row.stats.pass; });
+  bool pass = std::all_of(rows.begin(), rows.end(), [](const h::CheckRow& row) { return row.stats.pass; });
+  if (args.differential)
+    pass = pass && std::all_of(differential.begin(), differential.end(),
+                               [](const h::DifferentialRow& row) { return row.beyond_tolerance == 0; });
   return pass ? exit_ok : exit_check_failed;
 }
 
@@ -304,6 +340,15 @@ int info(std::ostream& out) {
   auto& context = h::shared_headless_context();
   out << "context: " << context.describe() << '\n';
   out << "GL_VERSION: " << context.version() << '\n';
+  const std::string why = h::vulkan_unavailable_reason();
+  if (why.empty()) {
+    const auto& vk = h::shared_vulkan_device().info();
+    out << "vulkan: " << vk.describe() << '\n';
+    out << "vulkan device: " << vk.type << ", shaderFloat16 " << (vk.float16 ? "yes" : "no") << ", shaderFloat64 "
+        << (vk.float64 ? "yes" : "no") << '\n';
+  } else {
+    out << "vulkan: none (" << why << ")\n";
+  }
   const h::ShaderLibrary library;
   for (const auto& dir : library.directories()) out << "glsl: " << dir.string() << '\n';
   return exit_ok;

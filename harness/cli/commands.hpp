@@ -46,7 +46,8 @@ struct CheckArgs {
   std::vector<std::string> functions;  // all when empty
   size_t samples = 1000000;
   uint64_t seed = 1;
-  std::vector<std::string> backends;  // all four when empty (gl and gl-frag for --source)
+  std::vector<std::string> backends;  // default_backends() when empty (gl and gl-frag for --source)
+  bool differential = false;          // list the inputs where gl (or gl-frag) and vk disagree; fail on any
   std::string csv;                    // no CSV when empty
   std::string expected;               // a CSV of inputs and expected outputs: the reference
   std::string tolerance;              // "ulp:N,abs:X,rel:X": overrides the registered one

@@ -13,9 +13,14 @@ namespace criminowl::harness {
 // Work-group size of the compute wrapper.
 constexpr int kComputeGroupSize = 64;
 
+// Where a compute wrapper runs: OpenGL (uniforms), or Vulkan through SPIR-V (descriptor set 0 and
+// push constants, GLSL 4.50 with Vulkan's rules).
+enum class ComputeTarget { OpenGL, Vulkan };
+
 // GLSL 4.50 compute shader: binding 0 `uint words[]` inputs (components per sample, in order),
-// binding 1 `uint words[]` outputs; uniform uint uCount samples from uniform uint uFirst.
-std::string compute_wrapper(const FunctionSpec& spec);
+// binding 1 `uint words[]` outputs; uCount samples from uFirst: uniforms on OpenGL, the push
+// constants {uint first; uint count;} on Vulkan.
+std::string compute_wrapper(const FunctionSpec& spec, ComputeTarget target = ComputeTarget::OpenGL);
 
 // GLSL 4.10 fragment shader: one sample per pixel, row-major in a texture of width uWidth; the
 // components arrive in ceil(n/4) usampler2D textures uInput0.. (RGBA32UI), the result leaves

@@ -1,19 +1,39 @@
 #include "harness/core/engine.hpp"
+
 #include "harness/core/float_round.hpp"
+#include "harness/core/vk_context.hpp"
 #include "harness/io/csv.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <sstream>
 
 namespace criminowl::harness {
 
+namespace {
+std::string number(double v, int precision = 3) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+  return buf;
+}
+}  // namespace
+
 const std::vector<Backend>& all_backends() {
-  static const std::vector<Backend> backends = {Backend::Cpu64, Backend::Cpu32, Backend::Gl, Backend::GlFrag};
+  static const std::vector<Backend> backends = {Backend::Cpu64, Backend::Cpu32, Backend::Gl, Backend::GlFrag,
+                                                Backend::Vk};
+  return backends;
+}
+
+std::vector<Backend> default_backends(std::string* note) {
+  std::vector<Backend> backends = {Backend::Cpu64, Backend::Cpu32, Backend::Gl, Backend::GlFrag};
+  const std::string why = vulkan_unavailable_reason();
+  if (why.empty()) backends.push_back(Backend::Vk);
+  if (note) *note = why.empty() ? std::string() : "vk is left out: " + why;
   return backends;
 }
 
@@ -23,6 +43,7 @@ std::string backend_name(Backend b) {
     case Backend::Cpu32: return "cpu32";
     case Backend::Gl: return "gl";
     case Backend::GlFrag: return "gl-frag";
+    case Backend::Vk: return "vk";
   }
   return "?";
 }
@@ -34,6 +55,8 @@ std::optional<Backend> parse_backend(const std::string& name) {
 }
 
 bool backend_needs_gl(Backend b) { return b == Backend::Gl || b == Backend::GlFrag; }
+bool backend_needs_vulkan(Backend b) { return b == Backend::Vk; }
+bool backend_is_gpu(Backend b) { return backend_needs_gl(b) || backend_needs_vulkan(b); }
 
 void InputSet::add(const double* v, SampleKind kind, std::string name) {
   values.insert(values.end(), v, v + components);
@@ -233,10 +256,10 @@ InputSet inputs_from_columns(const FunctionSpec& spec, const std::vector<Column>
 
 std::vector<double> evaluate(const FunctionSpec& spec, Backend backend, const InputSet& inputs, GpuRunner* gpu) {
   const int in_n = spec.input_components(), out_n = spec.output_components();
-  if (!backend_needs_gl(backend) && !spec.has_mirror())
+  if (!backend_is_gpu(backend) && !spec.has_mirror())
     throw std::invalid_argument(spec.name +
-                                " has no C++ mirror (it was read from its GLSL), so it runs on gl and "
-                                "gl-frag only, not on " +
+                                " has no C++ mirror (it was read from its GLSL), so it runs on gl, "
+                                "gl-frag and vk only, not on " +
                                 backend_name(backend));
   if (inputs.components != in_n)
     throw std::invalid_argument(spec.name + ": inputs have " + std::to_string(inputs.components) +
@@ -258,7 +281,8 @@ std::vector<double> evaluate(const FunctionSpec& spec, Backend backend, const In
     }
     case Backend::Gl:
     case Backend::GlFrag:
-      if (!gpu) throw std::invalid_argument(backend_name(backend) + " needs a GL context");
+    case Backend::Vk:
+      if (!gpu) throw std::invalid_argument(backend_name(backend) + " needs a GpuRunner");
       return gpu->run(spec, backend, inputs);
   }
   return out;
@@ -394,8 +418,69 @@ double max_abs_difference(const FunctionSpec& spec, const InputSet& inputs, cons
 }
 }  // namespace
 
+namespace {
+// The GL path against the Vulkan path, sample by sample (see DifferentialRow).
+DifferentialRow compare_paths(const FunctionSpec& spec, const InputSet& inputs, Backend a, Backend b,
+                              const std::vector<double>& out_a, const std::vector<double>& out_b) {
+  const size_t out_n = size_t(spec.output_components());
+  const Tolerance& tolerance = spec.error_tolerance;
+  const bool integer = spec.result.kind != ScalarKind::Float;
+  DifferentialRow row;
+  row.function = spec.name;
+  row.a = a;
+  row.b = b;
+  row.samples = inputs.size();
+  row.tolerance = tolerance.describe();
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    const bool checked = inputs.kinds[i] != SampleKind::Extreme;
+    bool differs = false, beyond = false;
+    for (size_t c = 0; c < out_n; ++c) {
+      const double x = out_a[i * out_n + c], y = out_b[i * out_n + c];
+      if (std::isnan(x) && std::isnan(y)) continue;
+      if (std::memcmp(&x, &y, sizeof x) != 0) differs = true;
+      if (!checked) continue;
+      if (!std::isfinite(x) || !std::isfinite(y)) {
+        beyond |= x != y;
+        continue;
+      }
+      const double abs = std::fabs(x - y);
+      // Symmetric: ULP at the larger of the two, relative to the larger magnitude.
+      const double ulp = integer ? abs : std::min(ulp_distance(x, y), ulp_distance(y, x));
+      const double big = std::max(std::fabs(x), std::fabs(y));
+      const double rel = big == 0 ? 0 : abs / big;
+      row.max_abs = std::max(row.max_abs, abs);
+      row.max_ulp = std::max(row.max_ulp, ulp);
+      if (abs > 0 && !tolerance.accepts(ulp, abs, rel)) beyond = true;
+    }
+    row.differing += differs;
+    if (!beyond) continue;
+    ++row.beyond_tolerance;
+    if (row.disagreements.size() < kDifferentialInputs) {
+      std::string values;
+      for (size_t c = 0; c < out_n; ++c) values += (c ? ", " : "") + number(out_a[i * out_n + c], 9);
+      std::string other;
+      for (size_t c = 0; c < out_n; ++c) other += (c ? ", " : "") + number(out_b[i * out_n + c], 9);
+      row.disagreements.push_back(describe_sample(spec, inputs, i) + " -> " + backend_name(a) + " " + values + ", " +
+                                  backend_name(b) + " " + other);
+    }
+  }
+  return row;
+}
+}  // namespace
+
 std::vector<CheckRow> check(const std::vector<const FunctionSpec*>& functions, const CheckOptions& options,
-                            GpuRunner* gpu) {
+                            GpuRunner* gpu, std::vector<DifferentialRow>* differential) {
+  const auto asked = [&](Backend b) {
+    return std::find(options.backends.begin(), options.backends.end(), b) != options.backends.end();
+  };
+  // The GL side of the differential: gl, else gl-frag.
+  std::optional<Backend> gl_side;
+  if (differential && asked(Backend::Vk)) {
+    if (asked(Backend::Gl))
+      gl_side = Backend::Gl;
+    else if (asked(Backend::GlFrag))
+      gl_side = Backend::GlFrag;
+  }
   std::vector<CheckRow> rows;
   for (const FunctionSpec* spec : functions)
     if (!spec->has_mirror())
@@ -405,7 +490,9 @@ std::vector<CheckRow> check(const std::vector<const FunctionSpec*>& functions, c
   for (const FunctionSpec* spec : functions) {
     const InputSet inputs = make_inputs(*spec, options.inputs);
     const std::vector<double> reference = evaluate(*spec, Backend::Cpu64, inputs, nullptr);
-    std::vector<double> float_mirror;  // cpu32, computed once when a GPU row needs it
+    std::vector<double> float_mirror;    // cpu32, computed once when a GPU row needs it
+    std::vector<double> gl_out, vk_out;  // kept for the differential
+    double gl_error = 0, vk_error = 0;
     for (Backend backend : options.backends) {
       if (gpu) gpu->prepare(*spec, backend);  // compile outside the timed region
       const auto start = std::chrono::steady_clock::now();
@@ -415,14 +502,27 @@ std::vector<CheckRow> check(const std::vector<const FunctionSpec*>& functions, c
       row.function = spec->name;
       row.backend = backend;
       row.stats = compare(*spec, inputs, out, reference);
-      if (backend_needs_gl(backend)) {
+      if (backend_is_gpu(backend)) {
         if (float_mirror.empty()) float_mirror = evaluate(*spec, Backend::Cpu32, inputs, nullptr);
         row.stats.max_abs_vs_cpu32 = max_abs_difference(*spec, inputs, out, float_mirror);
       }
       row.tolerance = spec->error_tolerance.describe();
       row.seconds = std::chrono::duration<double>(stop - start).count();
       if (row.stats.worst) row.worst_input = describe_sample(*spec, inputs, *row.stats.worst);
+      if (gl_side && backend == *gl_side) {
+        gl_out = out;
+        gl_error = row.stats.max_abs;
+      } else if (gl_side && backend == Backend::Vk) {
+        vk_out = out;
+        vk_error = row.stats.max_abs;
+      }
       rows.push_back(std::move(row));
+    }
+    if (gl_side) {
+      DifferentialRow d = compare_paths(*spec, inputs, *gl_side, Backend::Vk, gl_out, vk_out);
+      d.a_max_abs = gl_error;
+      d.b_max_abs = vk_error;
+      differential->push_back(std::move(d));
     }
   }
   return rows;
@@ -481,25 +581,8 @@ std::string format_input(const FunctionSpec& spec, const double* values) {
 }
 
 namespace {
-std::string number(double v, int precision = 3) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-  return buf;
-}
-}  // namespace
-
-std::string format_table(const std::vector<CheckRow>& rows) {
-  const std::vector<std::string> header = {"function", "backend",  "samples", "max ulp", "mean ulp",  "max abs",
-                                           "max rel",  "vs cpu32", "nan/inf", "range",   "tolerance", "pass"};
-  std::vector<std::vector<std::string>> cells;
-  for (const auto& r : rows) {
-    const ErrorStats& s = r.stats;
-    cells.push_back(
-        {r.function, backend_name(r.backend), std::to_string(s.samples), number(s.max_ulp), number(s.mean_ulp),
-         number(s.max_abs), number(s.max_rel), s.max_abs_vs_cpu32 < 0 ? "-" : number(s.max_abs_vs_cpu32),
-         std::to_string(s.nan) + "/" + std::to_string(s.inf),
-         s.out_of_range ? std::to_string(s.out_of_range) + " out" : "ok", r.tolerance, s.pass ? "pass" : "FAIL"});
-  }
+// Left-aligned columns, two spaces apart, the header first.
+std::string format_columns(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& cells) {
   std::vector<size_t> width(header.size());
   for (size_t c = 0; c < header.size(); ++c) {
     width[c] = header[c].size();
@@ -515,6 +598,51 @@ std::string format_table(const std::vector<CheckRow>& rows) {
   };
   line(header);
   for (const auto& row : cells) line(row);
+  return out.str();
+}
+}  // namespace
+
+std::string format_differential(const std::vector<DifferentialRow>& rows, bool inputs) {
+  if (rows.empty()) return {};
+  const std::string pair = backend_name(rows.front().a) + " vs " + backend_name(rows.front().b);
+  const std::vector<std::string> header = {"function", "paths", "samples", "differing",        "max abs",
+                                           "max ulp",  "a err", "b err",   "beyond tolerance", "tolerance"};
+  std::vector<std::vector<std::string>> cells;
+  for (const auto& r : rows)
+    cells.push_back({r.function, backend_name(r.a) + "/" + backend_name(r.b), std::to_string(r.samples),
+                     std::to_string(r.differing), number(r.max_abs), number(r.max_ulp), number(r.a_max_abs),
+                     number(r.b_max_abs), std::to_string(r.beyond_tolerance), r.tolerance});
+  std::ostringstream out;
+  out << "\nGPU paths against each other (" << pair
+      << "; a err and b err: each one's max abs error against cpu64; differing: samples not equal bit for bit)\n"
+      << format_columns(header, cells);
+  if (inputs) {
+    for (const auto& r : rows) {
+      if (r.disagreements.empty()) continue;
+      out << "  " << r.function << ": " << r.beyond_tolerance << " samples beyond " << r.tolerance
+          << (r.beyond_tolerance > r.disagreements.size() ? ", the first " + std::to_string(r.disagreements.size())
+                                                          : std::string())
+          << ":\n";
+      for (const auto& d : r.disagreements) out << "    " << d << "\n";
+    }
+  }
+  return out.str();
+}
+
+std::string format_table(const std::vector<CheckRow>& rows) {
+  const std::vector<std::string> header = {"function", "backend",  "samples", "max ulp", "mean ulp",  "max abs",
+                                           "max rel",  "vs cpu32", "nan/inf", "range",   "tolerance", "pass"};
+  std::vector<std::vector<std::string>> cells;
+  for (const auto& r : rows) {
+    const ErrorStats& s = r.stats;
+    cells.push_back(
+        {r.function, backend_name(r.backend), std::to_string(s.samples), number(s.max_ulp), number(s.mean_ulp),
+         number(s.max_abs), number(s.max_rel), s.max_abs_vs_cpu32 < 0 ? "-" : number(s.max_abs_vs_cpu32),
+         std::to_string(s.nan) + "/" + std::to_string(s.inf),
+         s.out_of_range ? std::to_string(s.out_of_range) + " out" : "ok", r.tolerance, s.pass ? "pass" : "FAIL"});
+  }
+  std::ostringstream out;
+  out << format_columns(header, cells);
   for (const auto& r : rows) {
     if (r.stats.pass || !r.stats.worst) continue;
     out << "  " << r.function << " on " << backend_name(r.backend) << ": " << r.stats.worst_reason << " at sample "

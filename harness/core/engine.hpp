@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <iosfwd>
 #include <map>
 #include <memory>
 #include <optional>
@@ -21,11 +22,19 @@ namespace criminowl::harness {
 class GlContext;
 class ShaderLibrary;
 
-enum class Backend { Cpu64, Cpu32, Gl, GlFrag };
+// `vk` runs the compute wrapper as SPIR-V on a Vulkan device (harness/core/vk_context.hpp).
+enum class Backend { Cpu64, Cpu32, Gl, GlFrag, Vk };
+// Every backend, vk included, in this order.
 const std::vector<Backend>& all_backends();
-std::string backend_name(Backend b);  // "cpu64", "cpu32", "gl", "gl-frag"
+// The backends a check runs when none is named: cpu64, cpu32, gl and gl-frag, then vk where a
+// Vulkan device exists (the first call looks for one). `note`, when given, is set to why vk was
+// left out (empty when it was not).
+std::vector<Backend> default_backends(std::string* note = nullptr);
+std::string backend_name(Backend b);  // "cpu64", "cpu32", "gl", "gl-frag", "vk"
 std::optional<Backend> parse_backend(const std::string& name);
-bool backend_needs_gl(Backend b);
+bool backend_needs_gl(Backend b);      // gl and gl-frag: a GL context
+bool backend_needs_vulkan(Backend b);  // vk
+bool backend_is_gpu(Backend b);        // gl, gl-frag and vk: run by GpuRunner, no C++ mirror needed
 
 // Where a sample came from. Random and grid samples lie in the domain and are held to the
 // tolerance; extremes are held to finiteness and the documented range only (their accuracy is
@@ -67,10 +76,14 @@ struct Column {
 // repeated columns, columns of different lengths, or the column and row of a bad value.
 InputSet inputs_from_columns(const FunctionSpec& spec, const std::vector<Column>& columns);
 
-// Runs the GPU backends. Programs are compiled once per function and backend and cached.
+// Runs the GPU backends. Programs are compiled once per function and backend and cached. The GL
+// context is the one given; vk uses the process's Vulkan device (shared_vulkan_device), made on
+// the first vk run, so a runner that never runs vk never touches Vulkan.
 class GpuRunner {
  public:
   GpuRunner(GlContext& context, const ShaderLibrary& library);
+  // Without a GL context: vk only (gl and gl-frag throw std::invalid_argument).
+  explicit GpuRunner(const ShaderLibrary& library);
   ~GpuRunner();
   GpuRunner(const GpuRunner&) = delete;
   GpuRunner& operator=(const GpuRunner&) = delete;
@@ -83,6 +96,13 @@ class GpuRunner {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The runner for `backends`, null when none is a GPU backend: on the process's headless GL context
+// when gl or gl-frag is among them, and with the Vulkan device made at once when vk is, so that a
+// missing driver fails (VulkanUnavailable) before any work. Writes a "renderer: ..." line for the
+// GL context and a "vulkan: ..." line for the Vulkan device to `devices`.
+std::unique_ptr<GpuRunner> make_gpu_runner(const std::vector<Backend>& backends, const ShaderLibrary& library,
+                                           std::ostream& devices);
 
 // Evaluates on any backend; `gpu` may be null for the CPU ones.
 std::vector<double> evaluate(const FunctionSpec& spec, Backend backend, const InputSet& inputs, GpuRunner* gpu);
@@ -123,12 +143,31 @@ struct CheckRow {
 
 struct CheckOptions {
   InputOptions inputs;
-  std::vector<Backend> backends = all_backends();
+  std::vector<Backend> backends = {Backend::Cpu64, Backend::Cpu32, Backend::Gl, Backend::GlFrag};
 };
 
-// Checks each function on each backend against cpu64; `gpu` may be null when no GL backend is asked.
+// Two GPU compiler paths against each other on the same inputs, with no reference involved: the
+// GL one (gl, or gl-frag when gl is not asked) and vk. A difference beyond the function's tolerance
+// while each is close to cpu64 is a driver question, not the math's.
+struct DifferentialRow {
+  std::string function;
+  Backend a = Backend::Gl, b = Backend::Vk;
+  size_t samples = 0;                   // every sample, extremes included
+  size_t differing = 0;                 // samples whose results differ in any bit (a NaN matches a NaN)
+  size_t beyond_tolerance = 0;          // checked samples where the two differ beyond the tolerance (or one is NaN/Inf)
+  double max_abs = 0, max_ulp = 0;      // over the checked samples where both are finite
+  double a_max_abs = 0, b_max_abs = 0;  // each path's max abs error against cpu64
+  std::string tolerance;
+  // The first samples beyond the tolerance (at most kDifferentialInputs): "input -> a, b".
+  std::vector<std::string> disagreements;
+};
+constexpr size_t kDifferentialInputs = 10;
+
+// Checks each function on each backend against cpu64; `gpu` may be null when no GPU backend is
+// asked. With `differential`, and vk among the backends with gl or gl-frag, it also gets one
+// DifferentialRow per function.
 std::vector<CheckRow> check(const std::vector<const FunctionSpec*>& functions, const CheckOptions& options,
-                            GpuRunner* gpu);
+                            GpuRunner* gpu, std::vector<DifferentialRow>* differential = nullptr);
 
 // Checks a function (with or without a mirror) against values computed elsewhere: `expected` holds
 // output_components() values per sample of `inputs`, and is the reference of every backend. An
@@ -149,6 +188,8 @@ std::vector<CheckRow> compare_expected(const FunctionSpec& spec, const InputSet&
 // The accuracy table as text (aligned columns) and as CSV.
 std::string format_table(const std::vector<CheckRow>& rows);
 std::string format_csv(const std::vector<CheckRow>& rows);
+// The differential table; with `inputs`, each function's disagreeing inputs under it.
+std::string format_differential(const std::vector<DifferentialRow>& rows, bool inputs);
 // "p.x=0.5 p.y=-1e+30 fuzz=0" for a sample.
 std::string format_input(const FunctionSpec& spec, const double* values);
 

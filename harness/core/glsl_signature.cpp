@@ -15,16 +15,14 @@
 
 namespace criminowl::harness {
 
-namespace {
-
-// glslang's process-wide tables are built once and kept; its parser is not documented as safe to
-// run from several threads at once, so parses take turns.
 std::mutex& glslang_mutex() {
   static std::mutex mutex;
   static const bool initialised = glslang::InitializeProcess();
   (void)initialised;
   return mutex;
 }
+
+namespace {
 
 std::optional<ScalarKind> scalar_kind(glslang::TBasicType type) {
   switch (type) {

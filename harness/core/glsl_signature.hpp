@@ -12,6 +12,7 @@
 // Prototypes without a body are not functions to call (the tree holds only definitions).
 #pragma once
 
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,11 @@
 #include "harness/core/shader.hpp"
 
 namespace criminowl::harness {
+
+// glslang's process-wide tables are built on the first call; its front end is not documented as
+// safe to run from several threads at once, so every use of it in the harness (this reader, the
+// SPIR-V compiler of spirv.hpp) holds this lock.
+std::mutex& glslang_mutex();
 
 struct GlslParameter {
   std::string name;

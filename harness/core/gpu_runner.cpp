@@ -1,12 +1,14 @@
 // The GPU backends: `gl` runs the generated compute wrapper over SSBOs, `gl-frag` runs the
 // generated fragment wrapper with GL 4.1 calls only (glTexImage2D, framebuffer objects,
-// glReadPixels), so it also runs where compute shaders do not (macOS stops at 4.1).
+// glReadPixels), so it also runs where compute shaders do not (macOS stops at 4.1), and `vk` runs
+// the compute wrapper compiled to SPIR-V on a Vulkan device (storage buffers, push constants).
 #include <epoxy/gl.h>
 
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <ostream>
 #include <stdexcept>
 #include <tuple>
 
@@ -15,6 +17,8 @@
 #include "harness/core/gl_context.hpp"
 #include "harness/core/gl_error.hpp"
 #include "harness/core/shader.hpp"
+#include "harness/core/spirv.hpp"
+#include "harness/core/vk_context.hpp"
 
 namespace criminowl::harness {
 
@@ -63,14 +67,21 @@ double from_word(uint32_t word, ScalarKind kind) {
 }  // namespace
 
 struct GpuRunner::Impl {
-  GlContext& context;
+  GlContext* context;  // null: vk only
   const ShaderLibrary& library;
   // By GLSL file, function and argument types, so that a user's function of a library function's
   // name, and each overload, is its own.
   std::map<std::tuple<std::string, std::string, std::string, Backend>, Program> programs;
+  std::map<std::tuple<std::string, std::string, std::string>, ComputeProgram> vk_programs;
   GLuint vao = 0;
 
-  Impl(GlContext& c, const ShaderLibrary& l) : context(c), library(l) {}
+  Impl(GlContext* c, const ShaderLibrary& l) : context(c), library(l) {}
+
+  GlContext& gl(Backend backend) {
+    if (!context)
+      throw std::invalid_argument(backend_name(backend) + " needs a GL context: this GpuRunner was made without one");
+    return *context;
+  }
 
   const Program& program(const FunctionSpec& spec, Backend backend) {
     std::string types;
@@ -78,7 +89,7 @@ struct GpuRunner::Impl {
     const auto key = std::make_tuple(spec.glsl_include, spec.glsl_function(), types, backend);
     auto it = programs.find(key);
     if (it != programs.end()) return it->second;
-    context.make_current();
+    gl(backend).make_current();
     // A user's include directories come before criminowl's library.
     std::vector<std::filesystem::path> dirs = spec.glsl_dirs;
     dirs.insert(dirs.end(), library.directories().begin(), library.directories().end());
@@ -95,6 +106,51 @@ struct GpuRunner::Impl {
           spec.name + " (gl-frag)");
     }
     return programs.emplace(key, Program(id)).first->second;
+  }
+
+  static std::tuple<std::string, std::string, std::string> key_of(const FunctionSpec& spec) {
+    std::string types;
+    for (const auto& arg : spec.args) types += arg.type.glsl() + ",";
+    return {spec.glsl_include, spec.glsl_function(), types};
+  }
+
+  const ComputeProgram& vk_program(const FunctionSpec& spec) {
+    const auto key = key_of(spec);
+    auto it = vk_programs.find(key);
+    if (it != vk_programs.end()) return it->second;
+    VulkanDevice& device = shared_vulkan_device();
+    std::vector<std::filesystem::path> dirs = spec.glsl_dirs;
+    dirs.insert(dirs.end(), library.directories().begin(), library.directories().end());
+    const ShaderLibrary search(std::move(dirs));
+    const ShaderSource src =
+        search.expand(compute_wrapper(spec, ComputeTarget::Vulkan), "<vulkan compute wrapper of " + spec.name + ">");
+    const std::vector<uint32_t> spirv = compile_compute_spirv(src, spec.name);
+    return vk_programs.emplace(key, device.compile(spirv, 2, 8, spec.name + " (vk)")).first->second;
+  }
+
+  std::vector<double> run_vulkan(const FunctionSpec& spec, const InputSet& inputs) {
+    const ComputeProgram& prog = vk_program(spec);
+    VulkanDevice& device = shared_vulkan_device();
+    const int in_n = spec.input_components(), out_n = spec.output_components();
+    const auto kinds = spec.input_kinds();
+    std::vector<double> out(inputs.size() * size_t(out_n));
+    if (inputs.size() == 0) return out;
+    const size_t batch = std::min(inputs.size(), kBatch);
+    std::vector<uint32_t> words, results;
+    for (size_t first = 0; first < inputs.size(); first += batch) {
+      const size_t count = std::min(batch, inputs.size() - first);
+      words.resize(count * size_t(in_n));
+      results.assign(count * size_t(out_n), 0u);
+      for (size_t i = 0; i < count; ++i) {
+        const double* v = inputs.sample(first + i);
+        for (int k = 0; k < in_n; ++k) words[i * size_t(in_n) + size_t(k)] = to_word(v[k], kinds[size_t(k)]);
+      }
+      device.dispatch(prog, {&words, &results}, {0u, uint32_t(count)},
+                      uint32_t((count + kComputeGroupSize - 1) / kComputeGroupSize), spec.name + " (vk)");
+      for (size_t i = 0; i < count * size_t(out_n); ++i)
+        out[first * size_t(out_n) + i] = from_word(results[i], spec.result.kind);
+    }
+    return out;
   }
 
   std::vector<double> run_compute(const FunctionSpec& spec, const InputSet& inputs) {
@@ -222,27 +278,51 @@ struct GpuRunner::Impl {
 };
 
 GpuRunner::GpuRunner(GlContext& context, const ShaderLibrary& library)
-    : impl_(std::make_unique<Impl>(context, library)) {}
+    : impl_(std::make_unique<Impl>(&context, library)) {}
+
+GpuRunner::GpuRunner(const ShaderLibrary& library) : impl_(std::make_unique<Impl>(nullptr, library)) {}
 
 GpuRunner::~GpuRunner() {
-  if (impl_ && impl_->vao) {
-    impl_->context.make_current();
+  if (impl_ && impl_->vao && impl_->context) {
+    impl_->context->make_current();
     glDeleteVertexArrays(1, &impl_->vao);
   }
 }
 
 void GpuRunner::prepare(const FunctionSpec& spec, Backend backend) {
-  if (!backend_needs_gl(backend)) return;
-  impl_->program(spec, backend);
+  if (backend_needs_vulkan(backend)) {
+    impl_->vk_program(spec);
+  } else if (backend_needs_gl(backend)) {
+    impl_->program(spec, backend);
+  }
 }
 
 std::vector<double> GpuRunner::run(const FunctionSpec& spec, Backend backend, const InputSet& inputs) {
-  impl_->context.make_current();
+  if (backend == Backend::Vk) return impl_->run_vulkan(spec, inputs);
+  impl_->gl(backend).make_current();
   switch (backend) {
     case Backend::Gl: return impl_->run_compute(spec, inputs);
     case Backend::GlFrag: return impl_->run_fragment(spec, inputs);
-    default: throw std::invalid_argument("GpuRunner runs gl and gl-frag, not " + backend_name(backend));
+    default: throw std::invalid_argument("GpuRunner runs gl, gl-frag and vk, not " + backend_name(backend));
   }
+}
+
+std::unique_ptr<GpuRunner> make_gpu_runner(const std::vector<Backend>& backends, const ShaderLibrary& library,
+                                           std::ostream& devices) {
+  const bool gl = std::any_of(backends.begin(), backends.end(), backend_needs_gl);
+  const bool vk = std::any_of(backends.begin(), backends.end(), backend_needs_vulkan);
+  std::unique_ptr<GpuRunner> runner;
+  if (gl) {
+    auto& context = shared_headless_context();
+    devices << "renderer: " << context.describe() << std::endl;
+    runner = std::make_unique<GpuRunner>(context, library);
+  }
+  if (vk) {
+    const VulkanDeviceInfo& info = shared_vulkan_device().info();  // first: it may throw
+    devices << "vulkan: " << info.describe() << std::endl;
+    if (!runner) runner = std::make_unique<GpuRunner>(library);
+  }
+  return runner;
 }
 
 }  // namespace criminowl::harness

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -80,8 +81,12 @@ std::string format_magnitude_table(const FunctionSpec& spec, Backend backend, co
 
 std::string format_magnitude_sweeps(const std::vector<const FunctionSpec*>& functions,
                                     const std::vector<Backend>& backends, GpuRunner* gpu, uint64_t seed) {
-  const bool has_gl = std::find(backends.begin(), backends.end(), Backend::Gl) != backends.end();
-  const Backend backend = has_gl ? Backend::Gl : Backend::GlFrag;
+  // The first GPU backend asked, in the order gl, gl-frag, vk; none: no sweep.
+  std::optional<Backend> chosen;
+  for (const Backend b : {Backend::Gl, Backend::GlFrag, Backend::Vk})
+    if (!chosen && std::find(backends.begin(), backends.end(), b) != backends.end()) chosen = b;
+  if (!chosen) return {};
+  const Backend backend = *chosen;
   std::string out;
   for (const auto* spec : functions) {
     if (!spec->sweep_magnitude) continue;

@@ -43,8 +43,8 @@ std::vector<MagnitudeRow> precision_vs_magnitude(const FunctionSpec& spec, Backe
 std::string format_magnitude_table(const FunctionSpec& spec, Backend backend, const std::vector<MagnitudeRow>& rows);
 
 // What `check` prints after its table: the magnitude table of each function that asks for a sweep
-// (FunctionSpec::sweep_magnitude), on gl when it is among `backends`, else on gl-frag, each
-// preceded by an empty line. Empty when no function asks.
+// (FunctionSpec::sweep_magnitude), on the first of gl, gl-frag and vk among `backends`, each
+// preceded by an empty line. Empty when no function asks, or no GPU backend is among them.
 std::string format_magnitude_sweeps(const std::vector<const FunctionSpec*>& functions,
                                     const std::vector<Backend>& backends, GpuRunner* gpu, uint64_t seed);
 

@@ -4,7 +4,7 @@
 #   criminowl_add_shader_check(<name> SOURCES <files...>
 #     [GLSL_DIRS <dirs...>]        your GLSL directories, passed to the test as --glsl-dir <absolute dir>
 #     [INCLUDE_DIRS <dirs...>]     include directories of the executable (your mirrors' headers)
-#     [BACKENDS <backends...>]     cpu64 cpu32 gl gl-frag: passed as --backend (default: all four)
+#     [BACKENDS <backends...>]     cpu64 cpu32 gl gl-frag vk: passed as --backend (default: all, vk where it exists)
 #     [SAMPLES <n>]                seeded random samples per function, passed as --samples
 #     [LABELS <labels...>]         the test's LABELS
 #     [LINK_LIBRARIES <libs...>])  more libraries for the executable
@@ -43,8 +43,8 @@ function(criminowl_add_shader_check name)
     list(APPEND test_args --glsl-dir "${absolute}")
   endforeach()
   foreach(backend ${arg_BACKENDS})
-    if(NOT backend MATCHES "^(cpu64|cpu32|gl|gl-frag)$")
-      message(FATAL_ERROR "${where}: BACKENDS ${backend} is not a backend (expected cpu64, cpu32, gl or gl-frag)")
+    if(NOT backend MATCHES "^(cpu64|cpu32|gl|gl-frag|vk)$")
+      message(FATAL_ERROR "${where}: BACKENDS ${backend} is not a backend (expected cpu64, cpu32, gl, gl-frag or vk)")
     endif()
     list(APPEND test_args --backend ${backend})
   endforeach()

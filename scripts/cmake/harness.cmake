@@ -12,6 +12,10 @@ find_package(glfw3 REQUIRED)
 # glslang (the Khronos reference GLSL front end) reads the signatures of a user's GLSL functions.
 # Debian ships it as static, position-independent archives whose CMake config needs Threads first.
 find_package(glslang REQUIRED)
+# The vk backend: glslang's SPIR-V generator, spirv-tools' validator (Debian: spirv-tools, static
+# archives), and the Vulkan headers (libvulkan-dev). The loader itself is opened at run time.
+find_package(SPIRV-Tools REQUIRED)
+find_package(Vulkan REQUIRED)
 
 if(CRIMINOWL_SHARED)
   set(CRIMINOWL_LIBRARY_TYPE SHARED)
@@ -60,7 +64,8 @@ target_include_directories(criminowl_harness PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/criminowl>)
 target_link_libraries(criminowl_harness
   PUBLIC criminowl::mirror criminowl::cpu_reference PkgConfig::EPOXY Threads::Threads nlohmann_json::nlohmann_json
-  PRIVATE glfw PkgConfig::OIIO glslang::glslang glslang::glslang-default-resource-limits ${CMAKE_DL_LIBS}
+  PRIVATE glfw PkgConfig::OIIO glslang::glslang glslang::glslang-default-resource-limits glslang::SPIRV
+  SPIRV-Tools-static Vulkan::Headers ${CMAKE_DL_LIBS}
   criminowl_options)
 # glslang's symbols are not exported from the harness library (it links glslang's archives), so that a
 # program with a glslang of its own does not see two.

@@ -56,7 +56,10 @@ set(CPACK_DEBIAN_PACKAGE_SECTION devel)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS OFF)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-  "libglm-dev (>= 0.9.9), libepoxy-dev, libegl1, libegl-mesa0, libgl1-mesa-dri, libopenimageio2.4, libglfw3, nlohmann-json3-dev")
+  "libglm-dev (>= 0.9.9), libepoxy-dev, libegl1, libegl-mesa0, libgl1-mesa-dri, libopenimageio2.4, libglfw3, nlohmann-json3-dev, libvulkan1")
+# libvulkan1 is opened at run time (the vk backend); a Vulkan driver (mesa-vulkan-drivers, or the GPU vendor's) is
+# recommended, not required: without one, vk is reported unavailable.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "mesa-vulkan-drivers")
 # The Python module is built for one interpreter ABI (and needs numpy at run time).
 if(TARGET criminowl_python)
   string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), "

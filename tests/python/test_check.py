@@ -22,7 +22,8 @@ def ring_inputs(rng, n):
 
 def test_a_library_function_against_its_mirror():
     rows = criminowl.check("safelength", samples=2000)
-    assert [row["backend"] for row in rows] == ["cpu64", "cpu32", "gl", "gl-frag"]
+    # vk too: CI has lavapipe (a machine without a Vulkan driver gets the four)
+    assert [row["backend"] for row in rows] == ["cpu64", "cpu32", "gl", "gl-frag", "vk"]
     for row in rows:
         assert set(row) == ROW_KEYS
         assert row["function"] == "safelength" and row["reference"] == "cpu64"

@@ -16,7 +16,7 @@ def test_safelength_on_gl_agrees_with_cpu64_within_its_tolerance(rng):
     p = rng.uniform(-4.0, 4.0, (50000, 2))
     reference = criminowl.eval("safelength", {"p": p}, backend="cpu64")
     assert reference.dtype == np.float64 and reference.shape == (50000,)
-    for backend in ("gl", "gl-frag", "cpu32"):
+    for backend in ("gl", "gl-frag", "vk", "cpu32"):
         out = criminowl.eval("safelength", {"p": p}, backend=backend)
         assert out.dtype == np.float32 and out.shape == (50000,), backend
         assert ulp_distance(out, reference).max() <= SAFELENGTH_ULP, backend
@@ -94,7 +94,7 @@ def test_bad_values_and_types():
 def test_unknown_function_and_backend_are_named():
     with pytest.raises(ValueError, match=r'unknown function "no_such_function"'):
         criminowl.eval("no_such_function", {"x": [1.0]})
-    with pytest.raises(ValueError, match=r'unknown backend "vulkan" \(expected one of cpu64, cpu32, gl, gl-frag\)'):
+    with pytest.raises(ValueError, match=r'unknown backend "vulkan" \(expected one of cpu64, cpu32, gl, gl-frag, vk\)'):
         criminowl.eval("safelength", {"p": [[1.0, 2.0]]}, backend="vulkan")
     with pytest.raises(ValueError, match="signature= picks an overload in a GLSL source"):
         criminowl.eval("safelength", {"p": [[1.0, 2.0]]}, signature="float(vec2)")
