@@ -1,6 +1,8 @@
 // criminowl-bench-check-speed: how long checking one function over N inputs on a backend takes,
 // generation, dispatch, read-back and error analysis together, with the shader compile timed
-// apart. The foundation's goal: 1e6 inputs on `gl` within 2 s on llvmpipe on the 2-core machine.
+// apart. The foundation's goal: 1e6 inputs on `gl` within 2 s on llvmpipe on the 2-core machine,
+// and the same 2 s on `vk`. For vk, the time glslang takes to make the SPIR-V and the SPIR-V's size
+// are printed apart from the compile (which there includes the driver's pipeline build).
 //
 //   criminowl-bench-check-speed [--samples N] [--repeats R] [--function NAME]... [--backend B]... [--quick]
 //
@@ -17,7 +19,10 @@
 #include "bench/command_line.hpp"
 #include "harness/core/engine.hpp"
 #include "harness/core/gl_context.hpp"
+#include "harness/core/codegen.hpp"
 #include "harness/core/shader.hpp"
+#include "harness/core/spirv.hpp"
+#include "harness/core/vk_context.hpp"
 
 using namespace criminowl::harness;
 using criminowl::bench::count_in;
@@ -52,7 +57,7 @@ const CLI::Validator kFunction(
 const CLI::Validator kBackend(
     [](std::string& name) -> std::string {
       return parse_backend(name) ? std::string()
-                                 : "unknown backend \"" + name + "\" (expected gl, gl-frag, cpu32 or cpu64)";
+                                 : "unknown backend \"" + name + "\" (expected gl, gl-frag, vk, cpu32 or cpu64)";
     },
     "B");
 
@@ -67,7 +72,8 @@ void add_options(CLI::App& app, Args& a) {
       ->allow_extra_args(false)
       ->check(kFunction);
   app.add_option("--backend", a.backends,
-                 "gl, gl-frag, cpu32 or cpu64, repeatable or comma-separated (default: gl, gl-frag, cpu32)")
+                 "gl, gl-frag, vk, cpu32 or cpu64, repeatable or comma-separated (default: gl, gl-frag, cpu32, and vk "
+                 "where a Vulkan device exists)")
       ->allow_extra_args(false)
       ->delimiter(',')
       ->check(kBackend);
@@ -87,7 +93,12 @@ int main(int argc, char** argv) {
   const size_t samples = args.samples, repeats = args.repeats;
   std::vector<Backend> backends;
   for (const auto& b : args.backends) backends.push_back(*parse_backend(b));
-  if (backends.empty()) backends = {Backend::Gl, Backend::GlFrag, Backend::Cpu32};
+  std::string no_vulkan;
+  if (backends.empty()) {
+    backends = {Backend::Gl, Backend::GlFrag, Backend::Cpu32};
+    no_vulkan = vulkan_unavailable_reason();
+    if (no_vulkan.empty()) backends.push_back(Backend::Vk);
+  }
   const Registry& registry = library_registry();
   std::vector<const FunctionSpec*> specs;
   if (args.functions.empty()) specs = registry.all();
@@ -98,15 +109,32 @@ int main(int argc, char** argv) {
   try {
     GlContext& context = shared_headless_context();
     ShaderLibrary library;
-    std::printf("device: %s\nsamples: %zu, repeats: %zu (median reported)\n\n", context.describe().c_str(), samples,
-                repeats);
-    std::printf("%-18s %-8s %12s %12s %12s %12s %10s\n", "function", "backend", "compile ms", "generate ms",
-                "evaluate ms", "compare ms", "total s");
+    std::printf("device: %s\n", context.describe().c_str());
+    if (std::find(backends.begin(), backends.end(), Backend::Vk) != backends.end())
+      std::printf("vulkan: %s\n", shared_vulkan_device().info().describe().c_str());
+    else if (!no_vulkan.empty())
+      std::printf("vulkan: none (%s): vk left out\n", no_vulkan.c_str());
+    std::printf("samples: %zu, repeats: %zu (median reported)\n\n", samples, repeats);
+    std::printf("%-18s %-8s %12s %12s %12s %12s %10s %10s %10s\n", "function", "backend", "compile ms", "generate ms",
+                "evaluate ms", "compare ms", "total s", "spirv ms", "spirv KiB");
     for (const FunctionSpec* spec : specs) {
       for (Backend backend : backends) {
         GpuRunner gpu(context, library);  // fresh: the compile is measured each time
         // Compile: link, then one single-sample run, since drivers (llvmpipe among them) JIT the
         // program at its first dispatch or draw rather than at link time.
+        // vk: glslang's SPIR-V alone, timed and weighed apart (prepare below makes it again, with the
+        // pipeline, inside the compile time).
+        std::string spirv_ms = "-", spirv_kib = "-";
+        if (backend == Backend::Vk) {
+          const auto s0 = Clock::now();
+          const auto words = compile_compute_spirv(
+              library.expand(compute_wrapper(*spec, ComputeTarget::Vulkan), "<vulkan compute wrapper>"), spec->name);
+          char text[32];
+          std::snprintf(text, sizeof text, "%.1f", seconds_since(s0) * 1e3);
+          spirv_ms = text;
+          std::snprintf(text, sizeof text, "%.1f", double(words.size() * 4) / 1024.0);
+          spirv_kib = text;
+        }
         auto t0 = Clock::now();
         gpu.prepare(*spec, backend);
         InputOptions one;
@@ -139,9 +167,9 @@ int main(int argc, char** argv) {
           cmp.push_back(c);
           total.push_back(g + e + c);
         }
-        std::printf("%-18s %-8s %12.1f %12.1f %12.1f %12.1f %10.3f\n", spec->name.c_str(),
+        std::printf("%-18s %-8s %12.1f %12.1f %12.1f %12.1f %10.3f %10s %10s\n", spec->name.c_str(),
                     backend_name(backend).c_str(), compile * 1e3, median(gen) * 1e3, median(eval) * 1e3,
-                    median(cmp) * 1e3, median(total));
+                    median(cmp) * 1e3, median(total), spirv_ms.c_str(), spirv_kib.c_str());
       }
     }
   } catch (const std::bad_alloc&) {

@@ -1,6 +1,8 @@
 // criminowl-bench-soak: long runs in one process. Three phases on the shared headless context:
 //   checks:  harness::check of a few library functions at small sample counts, gl and gl-frag in
 //            turn, a fresh GpuRunner every kChecksPerRunner checks (its programs compiled anew);
+//   vk:      the same checks on the vk backend (SPIR-V pipelines on the Vulkan device, made anew
+//            with each runner), where a Vulkan device exists (the summary says when it does not);
 //   renders: the owl (harness/owl/render.hpp) at 64 x 48, a fresh OwlRenderer (programs, mesh,
 //            IBL, AO, bake) every kRendersPerRenderer renders, live and baked wood, dense and sparse
 //            bakes in turn;
@@ -10,7 +12,7 @@
 // kind, counted by asking glIsBuffer, glIsTexture, ... of every name from 1 up (past twice the
 // highest name seen): what the driver holds for this process's names, whatever code made them.
 //
-//   criminowl-bench-soak [--quick] [--out DIR] [--force] [--checks N] [--renders N] [--ibl N]
+//   criminowl-bench-soak [--quick] [--out DIR] [--force] [--checks N] [--vk-checks N] [--renders N] [--ibl N]
 //
 // The bounds (kRssGrowthBoundMiB, flat GL objects) are the issue's: per phase, the resident set grows
 // by less than 64 MiB from the sample at 10% of the phase to its end, and every sample of a phase
@@ -46,6 +48,7 @@
 #include "harness/core/gl_context.hpp"
 #include "harness/core/registry.hpp"
 #include "harness/core/shader.hpp"
+#include "harness/core/vk_context.hpp"
 #include "harness/gpu/environment.hpp"
 #include "harness/gpu/ibl.hpp"
 #include "harness/io/atomic_file.hpp"
@@ -76,7 +79,7 @@ const std::vector<std::string> kCheckFunctions = {"safesmoothstep", "gradientnoi
 
 struct Args {
   bool quick = false, force = false;
-  int checks = 1000, renders = 100, ibl = 100;
+  int checks = 1000, vk_checks = 1000, renders = 100, ibl = 100;
   std::string out;
 };
 
@@ -193,8 +196,9 @@ PhaseResult run_phase(Sampler& sampler, const std::string& name, int iterations,
   return r;
 }
 
-PhaseResult checks_phase(Sampler& sampler, h::GlContext& gl, const h::ShaderLibrary& library, int iterations,
-                         int every) {
+// `vulkan`: the "vk" phase, every check on vk with a runner that has no GL context.
+PhaseResult checks_phase(Sampler& sampler, h::GlContext& gl, const h::ShaderLibrary& library, int iterations, int every,
+                         bool vulkan) {
   std::vector<const h::FunctionSpec*> specs;
   for (const auto& name : kCheckFunctions) {
     const h::FunctionSpec* spec = h::library_registry().find(name);
@@ -206,14 +210,16 @@ PhaseResult checks_phase(Sampler& sampler, h::GlContext& gl, const h::ShaderLibr
   options.inputs.grid = 64;
   std::unique_ptr<h::GpuRunner> runner;
   int failed = 0;
-  PhaseResult r = run_phase(sampler, "checks", iterations, kChecksPerRunner, every, [&](int i, bool group_end) {
-    if (!runner) runner = std::make_unique<h::GpuRunner>(gl, library);
-    options.backends = {i % 2 ? h::Backend::GlFrag : h::Backend::Gl};
-    options.inputs.seed = uint64_t(i) + 1;
-    for (const auto& row : h::check({specs[size_t(i / 2) % specs.size()]}, options, runner.get()))
-      if (!row.stats.pass) ++failed;
-    if (group_end) runner.reset();
-  });
+  PhaseResult r =
+      run_phase(sampler, vulkan ? "vk" : "checks", iterations, kChecksPerRunner, every, [&](int i, bool group_end) {
+        if (!runner)
+          runner = vulkan ? std::make_unique<h::GpuRunner>(library) : std::make_unique<h::GpuRunner>(gl, library);
+        options.backends = {vulkan ? h::Backend::Vk : i % 2 ? h::Backend::GlFrag : h::Backend::Gl};
+        options.inputs.seed = uint64_t(i) + 1;
+        for (const auto& row : h::check({specs[size_t(i / 2) % specs.size()]}, options, runner.get()))
+          if (!row.stats.pass) ++failed;
+        if (group_end) runner.reset();
+      });
   r.failed_checks = failed;
   return r;
 }
@@ -315,7 +321,8 @@ std::string utc_now() {
 
 std::string mode_line(const Args& a) {
   return std::string(a.quick ? "quick" : "full") + ", " + std::to_string(a.checks) + " checks, " +
-         std::to_string(a.renders) + " renders, " + std::to_string(a.ibl) + " IBL builds";
+         std::to_string(a.vk_checks) + " vk checks, " + std::to_string(a.renders) + " renders, " +
+         std::to_string(a.ibl) + " IBL builds";
 }
 
 void write_csv(std::ostream& s, const std::vector<Sample>& samples, const Device& d, const Args& a) {
@@ -333,10 +340,13 @@ void write_csv(std::ostream& s, const std::vector<Sample>& samples, const Device
 void write_summary(std::ostream& s, const std::vector<PhaseResult>& phases, const std::vector<Verdict>& verdicts,
                    const std::vector<Sample>& samples, const Device& d, const Args& a, double seconds) {
   s << "# criminowl-bench-soak results\n\n"
-    << "- GPU: " << d.renderer << "\n- GL: " << d.gl_version << "\n- CPU: " << d.cpu << ", " << d.cores
-    << " hardware threads\n- mode: " << mode_line(a) << "\n- date: " << utc_now()
-    << "\n- run time: " << fixed(seconds, 1) << " s\n- start: resident set " << fixed(samples.front().rss, 1)
-    << " MiB, " << samples.front().gl.total() << " live GL objects (the context made, before any work)\n\n"
+    << "- GPU: " << d.renderer << "\n- GL: " << d.gl_version << "\n- Vulkan: "
+    << (h::vulkan_unavailable_reason().empty() ? h::shared_vulkan_device().info().describe()
+                                               : "none (" + h::vulkan_unavailable_reason() + ")")
+    << "\n- CPU: " << d.cpu << ", " << d.cores << " hardware threads\n- mode: " << mode_line(a)
+    << "\n- date: " << utc_now() << "\n- run time: " << fixed(seconds, 1) << " s\n- start: resident set "
+    << fixed(samples.front().rss, 1) << " MiB, " << samples.front().gl.total()
+    << " live GL objects (the context made, before any work)\n\n"
     << "Generated by criminowl-bench-soak (bench/soak/soak.cpp); every sample in soak.csv. GL objects are "
        "counted by probing every name with glIsBuffer, glIsTexture, glIsFramebuffer, glIsRenderbuffer, "
        "glIsVertexArray, glIsProgram, glIsShader, glIsQuery and glIsSampler, every 5% of a phase at a group "
@@ -396,7 +406,12 @@ int run(const Args& args) {
   Sampler sampler;
   sampler.take("start", 0, 0.0);
   std::vector<PhaseResult> phases;
-  phases.push_back(checks_phase(sampler, gl, library, args.checks, every(args.checks, kChecksPerRunner)));
+  phases.push_back(checks_phase(sampler, gl, library, args.checks, every(args.checks, kChecksPerRunner), false));
+  const std::string no_vulkan = h::vulkan_unavailable_reason();
+  if (no_vulkan.empty())
+    phases.push_back(checks_phase(sampler, gl, library, args.vk_checks, every(args.vk_checks, kChecksPerRunner), true));
+  else
+    std::cerr << "soak: no vk phase: " << no_vulkan << "\n";
   phases.push_back(renders_phase(sampler, library, args.renders, every(args.renders, kRendersPerRenderer)));
   phases.push_back(ibl_phase(sampler, gl, library, args.ibl, every(args.ibl, 1)));
   const double seconds = seconds_since(start);
@@ -429,9 +444,12 @@ int main(int argc, char** argv) {
       "objects sampled as they go.",
       kProgram};
   Args args;
-  auto* quick = app.add_flag("--quick", args.quick, "50 checks, 10 renders, 5 IBL builds (explicit counts still win)");
+  auto* quick = app.add_flag("--quick", args.quick,
+                             "50 checks, 50 vk checks, 10 renders, 5 IBL builds (explicit counts still win)");
   app.add_flag("--force", args.force, "With --quick: write even over a full run's results")->needs(quick);
-  app.add_option("--checks", args.checks, "Checks (default 1000)")->check(count_in(1, 1000000));
+  app.add_option("--checks", args.checks, "Checks on gl and gl-frag (default 1000)")->check(count_in(1, 1000000));
+  app.add_option("--vk-checks", args.vk_checks, "Checks on vk, where a Vulkan device exists (default 1000)")
+      ->check(count_in(1, 1000000));
   app.add_option("--renders", args.renders, "Renders (default 100)")->check(count_in(1, 100000));
   app.add_option("--ibl", args.ibl, "IBL builds (default 100)")->check(count_in(1, 100000));
   app.add_option("--out", args.out, "Results folder (default: ./criminowl-bench-results/<device-slug>/)")
@@ -439,6 +457,7 @@ int main(int argc, char** argv) {
   if (const auto code = parse_or_exit(app, argc, argv)) return *code;
   if (args.quick) {
     if (app.count("--checks") == 0) args.checks = 50;
+    if (app.count("--vk-checks") == 0) args.vk_checks = 50;
     if (app.count("--renders") == 0) args.renders = 10;
     if (app.count("--ibl") == 0) args.ibl = 5;
   }

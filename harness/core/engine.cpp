@@ -431,6 +431,15 @@ DifferentialRow compare_paths(const FunctionSpec& spec, const InputSet& inputs, 
   row.b = b;
   row.samples = inputs.size();
   row.tolerance = tolerance.describe();
+  // "input -> a x, y, b x, y" for sample i.
+  const auto both = [&](size_t i) {
+    std::string a_values, b_values;
+    for (size_t c = 0; c < out_n; ++c) a_values += (c ? ", " : "") + number(out_a[i * out_n + c], 9);
+    for (size_t c = 0; c < out_n; ++c) b_values += (c ? ", " : "") + number(out_b[i * out_n + c], 9);
+    return describe_sample(spec, inputs, i) + " -> " + backend_name(a) + " " + a_values + ", " + backend_name(b) + " " +
+           b_values;
+  };
+  std::optional<size_t> largest;
   for (size_t i = 0; i < inputs.size(); ++i) {
     const bool checked = inputs.kinds[i] != SampleKind::Extreme;
     bool differs = false, beyond = false;
@@ -448,6 +457,7 @@ DifferentialRow compare_paths(const FunctionSpec& spec, const InputSet& inputs, 
       const double ulp = integer ? abs : std::min(ulp_distance(x, y), ulp_distance(y, x));
       const double big = std::max(std::fabs(x), std::fabs(y));
       const double rel = big == 0 ? 0 : abs / big;
+      if (abs > row.max_abs) largest = i;
       row.max_abs = std::max(row.max_abs, abs);
       row.max_ulp = std::max(row.max_ulp, ulp);
       if (abs > 0 && !tolerance.accepts(ulp, abs, rel)) beyond = true;
@@ -455,15 +465,9 @@ DifferentialRow compare_paths(const FunctionSpec& spec, const InputSet& inputs, 
     row.differing += differs;
     if (!beyond) continue;
     ++row.beyond_tolerance;
-    if (row.disagreements.size() < kDifferentialInputs) {
-      std::string values;
-      for (size_t c = 0; c < out_n; ++c) values += (c ? ", " : "") + number(out_a[i * out_n + c], 9);
-      std::string other;
-      for (size_t c = 0; c < out_n; ++c) other += (c ? ", " : "") + number(out_b[i * out_n + c], 9);
-      row.disagreements.push_back(describe_sample(spec, inputs, i) + " -> " + backend_name(a) + " " + values + ", " +
-                                  backend_name(b) + " " + other);
-    }
+    if (row.disagreements.size() < kDifferentialInputs) row.disagreements.push_back(both(i));
   }
+  if (largest) row.largest = both(*largest);
   return row;
 }
 }  // namespace
@@ -616,6 +620,8 @@ std::string format_differential(const std::vector<DifferentialRow>& rows, bool i
   out << "\nGPU paths against each other (" << pair
       << "; a err and b err: each one's max abs error against cpu64; differing: samples not equal bit for bit)\n"
       << format_columns(header, cells);
+  for (const auto& r : rows)
+    if (!r.largest.empty()) out << "  " << r.function << ": largest difference at " << r.largest << "\n";
   if (inputs) {
     for (const auto& r : rows) {
       if (r.disagreements.empty()) continue;

@@ -158,6 +158,7 @@ struct DifferentialRow {
   double max_abs = 0, max_ulp = 0;      // over the checked samples where both are finite
   double a_max_abs = 0, b_max_abs = 0;  // each path's max abs error against cpu64
   std::string tolerance;
+  std::string largest;  // the checked sample of the largest difference: "input -> a, b" (empty when none)
   // The first samples beyond the tolerance (at most kDifferentialInputs): "input -> a, b".
   std::vector<std::string> disagreements;
 };

@@ -52,24 +52,59 @@ struct Api {
   PFN_vkGetInstanceProcAddr GetInstanceProcAddr = nullptr;
   PFN_vkCreateInstance CreateInstance = nullptr;
   PFN_vkEnumerateInstanceVersion EnumerateInstanceVersion = nullptr;
-#define CRIMINOWL_VK_INSTANCE_FUNCTIONS(X)                                                           \
-  X(DestroyInstance)                                                                                 \
-  X(EnumeratePhysicalDevices)                                                                        \
-  X(GetPhysicalDeviceProperties) X(GetPhysicalDeviceProperties2) X(GetPhysicalDeviceFeatures2)       \
-      X(GetPhysicalDeviceQueueFamilyProperties) X(GetPhysicalDeviceMemoryProperties) X(CreateDevice) \
-          X(GetDeviceProcAddr)
-#define CRIMINOWL_VK_DEVICE_FUNCTIONS(X)                                                                              \
-  X(DestroyDevice)                                                                                                    \
-  X(GetDeviceQueue)                                                                                                   \
-  X(CreateBuffer) X(DestroyBuffer) X(GetBufferMemoryRequirements) X(AllocateMemory) X(FreeMemory) X(BindBufferMemory) \
-      X(MapMemory) X(UnmapMemory) X(FlushMappedMemoryRanges) X(InvalidateMappedMemoryRanges) X(CreateShaderModule)    \
-          X(DestroyShaderModule) X(CreateDescriptorSetLayout) X(DestroyDescriptorSetLayout) X(CreatePipelineLayout)   \
-              X(DestroyPipelineLayout) X(CreateComputePipelines) X(DestroyPipeline) X(CreateDescriptorPool)           \
-                  X(DestroyDescriptorPool) X(AllocateDescriptorSets) X(UpdateDescriptorSets) X(CreateCommandPool)     \
-                      X(DestroyCommandPool) X(AllocateCommandBuffers) X(BeginCommandBuffer) X(EndCommandBuffer)       \
-                          X(ResetCommandBuffer) X(CmdBindPipeline) X(CmdBindDescriptorSets) X(CmdPushConstants)       \
-                              X(CmdDispatch) X(CmdPipelineBarrier) X(QueueSubmit) X(CreateFence) X(DestroyFence)      \
-                                  X(WaitForFences) X(ResetFences)
+// clang-format off
+#define CRIMINOWL_VK_INSTANCE_FUNCTIONS(X) \
+  X(DestroyInstance) \
+  X(EnumeratePhysicalDevices) \
+  X(GetPhysicalDeviceProperties) \
+  X(GetPhysicalDeviceProperties2) \
+  X(GetPhysicalDeviceFeatures2) \
+  X(GetPhysicalDeviceQueueFamilyProperties) \
+  X(GetPhysicalDeviceMemoryProperties) \
+  X(CreateDevice) \
+  X(GetDeviceProcAddr)
+#define CRIMINOWL_VK_DEVICE_FUNCTIONS(X) \
+  X(DestroyDevice) \
+  X(GetDeviceQueue) \
+  X(CreateBuffer) \
+  X(DestroyBuffer) \
+  X(GetBufferMemoryRequirements) \
+  X(AllocateMemory) \
+  X(FreeMemory) \
+  X(BindBufferMemory) \
+  X(MapMemory) \
+  X(UnmapMemory) \
+  X(FlushMappedMemoryRanges) \
+  X(InvalidateMappedMemoryRanges) \
+  X(CreateShaderModule) \
+  X(DestroyShaderModule) \
+  X(CreateDescriptorSetLayout) \
+  X(DestroyDescriptorSetLayout) \
+  X(CreatePipelineLayout) \
+  X(DestroyPipelineLayout) \
+  X(CreateComputePipelines) \
+  X(DestroyPipeline) \
+  X(CreateDescriptorPool) \
+  X(DestroyDescriptorPool) \
+  X(AllocateDescriptorSets) \
+  X(UpdateDescriptorSets) \
+  X(CreateCommandPool) \
+  X(DestroyCommandPool) \
+  X(AllocateCommandBuffers) \
+  X(BeginCommandBuffer) \
+  X(EndCommandBuffer) \
+  X(ResetCommandBuffer) \
+  X(CmdBindPipeline) \
+  X(CmdBindDescriptorSets) \
+  X(CmdPushConstants) \
+  X(CmdDispatch) \
+  X(CmdPipelineBarrier) \
+  X(QueueSubmit) \
+  X(CreateFence) \
+  X(DestroyFence) \
+  X(WaitForFences) \
+  X(ResetFences)
+// clang-format on
 #define CRIMINOWL_VK_DECLARE(name) PFN_vk##name name = nullptr;
   CRIMINOWL_VK_INSTANCE_FUNCTIONS(CRIMINOWL_VK_DECLARE)
   CRIMINOWL_VK_DEVICE_FUNCTIONS(CRIMINOWL_VK_DECLARE)

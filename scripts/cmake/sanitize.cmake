@@ -41,7 +41,8 @@ if(NOT DEFINED CRIMINOWL_BUILD_PYTHON OR CRIMINOWL_BUILD_PYTHON)
 endif()
 
 # Debian's glslang is built without RTTI: UBSan's vptr check, which needs the typeinfo of the
-# glslang classes that the signature reader walks, cannot link there. The one file that includes
-# glslang goes without that one check (every other check stays on).
-set_property(SOURCE ${PROJECT_SOURCE_DIR}/harness/core/glsl_signature.cpp APPEND PROPERTY COMPILE_OPTIONS
-  -fno-sanitize=vptr)
+# glslang classes that the signature reader walks, cannot link there. The two files that include
+# glslang (the signature reader, the SPIR-V compiler) go without that one check (every other check
+# stays on).
+set_property(SOURCE ${PROJECT_SOURCE_DIR}/harness/core/glsl_signature.cpp ${PROJECT_SOURCE_DIR}/harness/core/spirv.cpp
+  APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=vptr)
