@@ -357,7 +357,8 @@ PYBIND11_MODULE(criminowl, m) {
         for (const h::Backend b : h::all_backends()) names.push_back(h::backend_name(b));
         return names;
       },
-      "The backend names: cpu64, cpu32, gl, gl-frag, vk (vk needs a Vulkan device: vulkan()).");
+      "The backend names: cpu64, cpu32, gl, gl-frag, vk, cpu16 (vk needs a Vulkan device: vulkan(); cpu16 is "
+      "the mirror in half).");
   m.def("renderer", &renderer, "The GL context's renderer, version and platform (makes the context).");
   m.def(
       "vulkan",

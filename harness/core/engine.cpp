@@ -1,5 +1,6 @@
 #include "harness/core/engine.hpp"
 
+#include "criminowl/half.hpp"
 #include "harness/core/float_round.hpp"
 #include "harness/core/vk_context.hpp"
 #include "harness/io/csv.hpp"
@@ -24,8 +25,8 @@ std::string number(double v, int precision = 3) {
 }  // namespace
 
 const std::vector<Backend>& all_backends() {
-  static const std::vector<Backend> backends = {Backend::Cpu64, Backend::Cpu32, Backend::Gl, Backend::GlFrag,
-                                                Backend::Vk};
+  static const std::vector<Backend> backends = {Backend::Cpu64,  Backend::Cpu32, Backend::Gl,
+                                                Backend::GlFrag, Backend::Vk,    Backend::Cpu16};
   return backends;
 }
 
@@ -44,6 +45,7 @@ std::string backend_name(Backend b) {
     case Backend::Gl: return "gl";
     case Backend::GlFrag: return "gl-frag";
     case Backend::Vk: return "vk";
+    case Backend::Cpu16: return "cpu16";
   }
   return "?";
 }
@@ -279,6 +281,17 @@ std::vector<double> evaluate(const FunctionSpec& spec, Backend backend, const In
       }
       return out;
     }
+    case Backend::Cpu16: {
+      if (!spec.cpu16) throw std::invalid_argument(spec.name + " has no half instantiation of its mirror (cpu16)");
+      std::vector<float> in(static_cast<size_t>(in_n)), res(static_cast<size_t>(out_n));
+      for (size_t i = 0; i < inputs.size(); ++i) {
+        const double* v = inputs.sample(i);
+        for (int k = 0; k < in_n; ++k) in[size_t(k)] = float(v[k]);
+        spec.cpu16(in.data(), res.data());
+        for (int c = 0; c < out_n; ++c) out[i * size_t(out_n) + size_t(c)] = res[size_t(c)];
+      }
+      return out;
+    }
     case Backend::Gl:
     case Backend::GlFrag:
     case Backend::Vk:
@@ -301,13 +314,34 @@ double ulp_distance(double value, double reference) {
   return std::fabs(value - reference) / spacing;
 }
 
+double half_ulp_distance(double value, double reference) {
+  if (std::isnan(value) || std::isnan(reference)) return (std::isnan(value) && std::isnan(reference)) ? 0 : INFINITY;
+  if (std::isinf(value) || std::isinf(reference)) return value == reference ? 0 : INFINITY;
+  const double r = std::fabs(double(criminowl::round_to_half(float(reference))));
+  double spacing = 0x1p-24;
+  if (r >= 0x1p-14) {
+    int exponent = 0;
+    std::frexp(r, &exponent);  // r = m 2^exponent, m in [0.5, 1): half spacing 2^(exponent - 11)
+    spacing = std::ldexp(1.0, exponent - 11);
+  }
+  return std::fabs(value - reference) / spacing;
+}
+
+const Tolerance& half_display_tolerance() {
+  static const Tolerance t{0, 1.0 / 255.0, 1.0 / 255.0,
+                           "one step of an 8-bit display (1/255), absolute, or relative past 1: half precision"};
+  return t;
+}
+
 namespace {
 
 // How compare() judges: the tolerance, and whether a non-finite reference (values computed
-// elsewhere, which may be meant to be NaN or Inf) is met by the same non-finite result.
+// elsewhere, which may be meant to be NaN or Inf) is met by the same non-finite result. `half`:
+// ULP in half's spacing, and non-finite results at extreme samples are not failures.
 struct Judgement {
   const Tolerance& tolerance;
   bool match_nonfinite = false;
+  bool half = false;
 };
 
 ErrorStats compare_with(const FunctionSpec& spec, const InputSet& inputs, const std::vector<double>& out,
@@ -318,6 +352,7 @@ ErrorStats compare_with(const FunctionSpec& spec, const InputSet& inputs, const 
   s.samples = inputs.size();
   double ulp_sum = 0;
   size_t ulp_count = 0;
+  size_t nonfinite_checked = 0;  // half: NaN or Inf on an in-domain sample
   double worst_abs = -1;
   bool worst_is_failure = false;
   auto mark = [&](size_t i, size_t c, std::string reason, bool failure, double abs_error) {
@@ -351,18 +386,21 @@ ErrorStats compare_with(const FunctionSpec& spec, const InputSet& inputs, const 
       }
       if (std::isnan(v) || std::isinf(v)) {
         ++(std::isnan(v) ? s.nan : s.inf);
+        if (judge.half && !checked) continue;  // a float extreme is past half's range: reported only
+        if (judge.half) ++nonfinite_checked;
         // Against expected values a NaN or Inf where a number is expected is outside any tolerance.
         if (judge.match_nonfinite && checked) ++s.over_tolerance;
         mark(i, size_t(c), std::isnan(v) ? "NaN" : "Inf", true, INFINITY);
         continue;
       }
-      if (spec.documented_range && (v < spec.documented_range->lo || v > spec.documented_range->hi)) {
+      if (spec.documented_range && (checked || !judge.half) &&
+          (v < spec.documented_range->lo || v > spec.documented_range->hi)) {
         ++s.out_of_range;
         mark(i, size_t(c), "outside the documented range", true, INFINITY);
       }
       const double abs_error = std::fabs(v - r);
       // An integer result's unit in the last place is 1.
-      const double ulp = integer ? abs_error : ulp_distance(v, r);
+      const double ulp = integer ? abs_error : judge.half ? half_ulp_distance(v, r) : ulp_distance(v, r);
       const double rel = r == 0 ? (v == 0 ? 0 : INFINITY) : abs_error / std::fabs(r);
       if (!checked || !std::isfinite(r)) continue;
       s.max_abs = std::max(s.max_abs, abs_error);
@@ -378,7 +416,8 @@ ErrorStats compare_with(const FunctionSpec& spec, const InputSet& inputs, const 
     }
   }
   s.mean_ulp = ulp_count ? ulp_sum / double(ulp_count) : 0;
-  s.pass = s.out_of_range == 0 && s.over_tolerance == 0 && (judge.match_nonfinite || (s.nan == 0 && s.inf == 0));
+  const bool finite = judge.half ? nonfinite_checked == 0 : (s.nan == 0 && s.inf == 0);
+  s.pass = s.out_of_range == 0 && s.over_tolerance == 0 && (judge.match_nonfinite || finite);
   return s;
 }
 
@@ -505,12 +544,14 @@ std::vector<CheckRow> check(const std::vector<const FunctionSpec*>& functions, c
       CheckRow row;
       row.function = spec->name;
       row.backend = backend;
-      row.stats = compare(*spec, inputs, out, reference);
+      const bool half = backend == Backend::Cpu16;
+      row.stats = half ? compare_with(*spec, inputs, out, reference, Judgement{half_display_tolerance(), false, true})
+                       : compare(*spec, inputs, out, reference);
       if (backend_is_gpu(backend)) {
         if (float_mirror.empty()) float_mirror = evaluate(*spec, Backend::Cpu32, inputs, nullptr);
         row.stats.max_abs_vs_cpu32 = max_abs_difference(*spec, inputs, out, float_mirror);
       }
-      row.tolerance = spec->error_tolerance.describe();
+      row.tolerance = half ? "half: " + half_display_tolerance().describe() : spec->error_tolerance.describe();
       row.seconds = std::chrono::duration<double>(stop - start).count();
       if (row.stats.worst) row.worst_input = describe_sample(*spec, inputs, *row.stats.worst);
       if (gl_side && backend == *gl_side) {

@@ -23,14 +23,17 @@ class GlContext;
 class ShaderLibrary;
 
 // `vk` runs the compute wrapper as SPIR-V on a Vulkan device (harness/core/vk_context.hpp).
-enum class Backend { Cpu64, Cpu32, Gl, GlFrag, Vk };
-// Every backend, vk included, in this order.
+// `cpu16` runs the mirror in half (criminowl::half): the inputs rounded to half, every operation
+// rounded to half. It is asked for by name only (no default list has it), and it is judged by
+// kHalfDisplayTolerance against cpu64 at the float inputs, its ULP counted in half's spacing.
+enum class Backend { Cpu64, Cpu32, Gl, GlFrag, Vk, Cpu16 };
+// Every backend, vk and cpu16 included, in this order.
 const std::vector<Backend>& all_backends();
 // The backends a check runs when none is named: cpu64, cpu32, gl and gl-frag, then vk where a
 // Vulkan device exists (the first call looks for one). `note`, when given, is set to why vk was
 // left out (empty when it was not).
 std::vector<Backend> default_backends(std::string* note = nullptr);
-std::string backend_name(Backend b);  // "cpu64", "cpu32", "gl", "gl-frag", "vk"
+std::string backend_name(Backend b);  // "cpu64", "cpu32", "gl", "gl-frag", "vk", "cpu16"
 std::optional<Backend> parse_backend(const std::string& name);
 bool backend_needs_gl(Backend b);      // gl and gl-frag: a GL context
 bool backend_needs_vulkan(Backend b);  // vk
@@ -127,6 +130,15 @@ struct ErrorStats {
 // Distance between a float result and the double reference in units of float's spacing at the
 // reference (a denormal spacing below FLT_MIN). Infinite when exactly one side is NaN or Inf.
 double ulp_distance(double value, double reference);
+// The same in units of half's spacing (2^-24 below 2^-14), the reference rounded to half first.
+double half_ulp_distance(double value, double reference);
+
+// What a half result is held to: one step of an 8-bit display, 1/255, absolute, or relative for
+// results past 1 (a sample passes when either holds). It answers "does this function keep display
+// accuracy in half?", not a precision claim: GLSL sets no precision for float16_t arithmetic.
+// Non-finite results at the extreme samples (float inputs past half's 65504 are infinite in half)
+// are counted and reported, not failures; in the domain they fail.
+const Tolerance& half_display_tolerance();
 
 ErrorStats compare(const FunctionSpec& spec, const InputSet& inputs, const std::vector<double>& out,
                    const std::vector<double>& reference);

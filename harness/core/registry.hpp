@@ -19,6 +19,8 @@
 
 #include <glm/glm.hpp>
 
+#include "criminowl/half.hpp"
+
 #include <cstddef>
 #include <filesystem>
 #include <functional>
@@ -104,6 +106,9 @@ Tolerance parse_tolerance(const std::string& text);
 // Evaluates one sample: `in` holds the argument components, `out` receives the result components.
 using Cpu32Fn = std::function<void(const float* in, float* out)>;
 using Cpu64Fn = std::function<void(const double* in, double* out)>;
+// The mirror in half (criminowl::half): floats in, each rounded to half first, and the half results
+// out as floats (exact).
+using Cpu16Fn = std::function<void(const float* in, float* out)>;
 
 struct FunctionSpec {
   std::string name;          // registry name, also the GLSL function called
@@ -114,6 +119,7 @@ struct FunctionSpec {
   ValueType result;
   Cpu32Fn cpu32;
   Cpu64Fn cpu64;
+  Cpu16Fn cpu16;  // set by define<>; empty for a function read from its GLSL
   Domain input_domain;
   Tolerance error_tolerance;
   std::optional<Range> documented_range;  // every finite input must give a result in here
@@ -256,7 +262,7 @@ E load_scalar(S value) {
 
 template <class V, class S>
 V load(const S* in, int& at) {
-  if constexpr (std::is_arithmetic_v<V>) {
+  if constexpr (std::is_arithmetic_v<V> || std::is_same_v<V, criminowl::half>) {
     return load_scalar<V>(in[at++]);
   } else {
     V v;
@@ -267,21 +273,27 @@ V load(const S* in, int& at) {
 
 template <class V, class S>
 void store(const V& v, S* out) {
-  if constexpr (std::is_arithmetic_v<V>) {
+  if constexpr (std::is_arithmetic_v<V> || std::is_same_v<V, criminowl::half>) {
     out[0] = S(v);
   } else {
     for (int i = 0; i < V::length(); ++i) out[i] = S(v[i]);
   }
 }
 
-template <class T, class R, class... A, class F>
-auto make_evaluator(F f) {
-  return [f](const T* in, T* out) {
+// The mirror on scalar T, reading and writing arrays of S (T itself, or float for half).
+template <class T, class S, class R, class... A, class F>
+auto make_evaluator_on(F f) {
+  return [f](const S* in, S* out) {
     int at = 0;
     // Braced init list: arguments are loaded left to right.
     auto args = std::tuple<rebind_t<A, T>...>{load<rebind_t<A, T>>(in, at)...};
     store<rebind_t<R, T>>(rebind_t<R, T>(std::apply(f, args)), out);
   };
+}
+
+template <class T, class R, class... A, class F>
+auto make_evaluator(F f) {
+  return make_evaluator_on<T, T, R, A...>(f);
 }
 
 template <class Sig>
@@ -299,6 +311,7 @@ struct signature<R(A...)> {
     static_assert(glsl_traits<R>::kind == ScalarKind::Float, "results are float or vecN");
     spec.cpu32 = make_evaluator<float, R, A...>(f);
     spec.cpu64 = make_evaluator<double, R, A...>(f);
+    spec.cpu16 = make_evaluator_on<criminowl::half, float, R, A...>(f);
   }
 };
 

@@ -94,7 +94,7 @@ def test_bad_values_and_types():
 def test_unknown_function_and_backend_are_named():
     with pytest.raises(ValueError, match=r'unknown function "no_such_function"'):
         criminowl.eval("no_such_function", {"x": [1.0]})
-    with pytest.raises(ValueError, match=r'unknown backend "vulkan" \(expected one of cpu64, cpu32, gl, gl-frag, vk\)'):
+    with pytest.raises(ValueError, match=r'unknown backend "vulkan" \(expected one of cpu64, cpu32, gl, gl-frag, vk, cpu16\)'):
         criminowl.eval("safelength", {"p": [[1.0, 2.0]]}, backend="vulkan")
     with pytest.raises(ValueError, match="signature= picks an overload in a GLSL source"):
         criminowl.eval("safelength", {"p": [[1.0, 2.0]]}, signature="float(vec2)")

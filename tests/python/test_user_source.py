@@ -7,7 +7,7 @@ import pytest
 
 import criminowl
 
-GPU = ("gl", "gl-frag")
+GPU = ("gl", "gl-frag", "vk")  # vk: CI has lavapipe
 # ring() is |safelength(p) - r| with |p| < 8: safelength's 4 ULP at 8 (4 * 2^-20), plus the
 # subtraction's rounding at the same magnitude (half an ULP).
 RING_ABS = 4.5 * np.spacing(np.float32(8.0))

@@ -3,7 +3,7 @@
 // use: T D_GGX_Perceptual(T NoH, T roughness)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/math/constants.hpp"
 

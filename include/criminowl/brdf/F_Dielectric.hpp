@@ -4,7 +4,7 @@
 #pragma once
 
 #include <cmath>
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/math/constants.hpp"
 

@@ -3,7 +3,7 @@
 // use: glm::vec<3, T> F_Schlick(glm::vec<3, T> F0, T VoH)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 namespace criminowl {
 

@@ -4,7 +4,7 @@
 //      T k_SchlickGGXIBL(T roughness)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/math/constants.hpp"
 

@@ -4,7 +4,7 @@
 //        glm::vec<3, T> albedo, T roughness, T metallic)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/brdf/D_GGX_Perceptual.hpp"
 #include "criminowl/brdf/F_Schlick.hpp"

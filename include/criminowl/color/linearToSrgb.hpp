@@ -3,7 +3,7 @@
 // use: glm::vec<3, T> linearToSrgb(glm::vec<3, T> c); glm::vec<3, T> srgbToLinear(glm::vec<3, T> c)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 namespace criminowl {
 

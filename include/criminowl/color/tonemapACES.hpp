@@ -4,7 +4,7 @@
 //      glm::vec<3, T> exposeEV(glm::vec<3, T> x, T ev)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 namespace criminowl {
 

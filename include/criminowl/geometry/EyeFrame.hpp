@@ -10,7 +10,7 @@
 // owl's own left, for an eye on a face looking down +z with up +y).
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 namespace criminowl {
 

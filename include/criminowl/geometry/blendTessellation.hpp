@@ -5,7 +5,7 @@
 //        T alpha, T blend)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/geometry/flatTessellation.hpp"
 #include "criminowl/geometry/phongTessellation.hpp"

@@ -4,7 +4,7 @@
 //        glm::vec<3, T> up, T radius, T fuzz, T gap, T thickness, T warp, T exponent, T depth)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/geometry/eyeCoordinates.hpp"
 #include "criminowl/geometry/geometryClamp.hpp"

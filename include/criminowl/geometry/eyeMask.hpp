@@ -6,7 +6,7 @@
 //        glm::vec<3, T> axis, glm::vec<3, T> up, T radius, T expand)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/geometry/eyeCoordinates.hpp"
 #include "criminowl/geometry/geometryClamp.hpp"

@@ -4,7 +4,7 @@
 //        glm::vec<3, T> barycentric)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/geometry/geometryClamp.hpp"
 

@@ -3,7 +3,7 @@
 // use: glm::vec<3, T> geometryClamp(glm::vec<3, T> x)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 namespace criminowl {
 

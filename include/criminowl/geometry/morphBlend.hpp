@@ -4,7 +4,7 @@
 //      glm::vec<3, T> morphBlend(glm::vec<3, T> a, glm::vec<3, T> b, T weight)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/geometry/geometryClamp.hpp"
 

@@ -5,7 +5,7 @@
 //        T alpha)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/geometry/flatTessellation.hpp"
 #include "criminowl/geometry/geometryClamp.hpp"

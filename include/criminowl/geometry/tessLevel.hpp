@@ -3,7 +3,7 @@
 // use: T tessLevel(T mask, T maxLevel)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 namespace criminowl {
 

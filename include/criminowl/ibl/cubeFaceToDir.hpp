@@ -5,7 +5,7 @@
 //      T cubeTexelSolidAngle(glm::vec<2, T> uv, T size)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/math/constants.hpp"
 

@@ -4,7 +4,7 @@
 //      glm::vec<3, T> equirectToDir(glm::vec<2, T> uv)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/math/constants.hpp"
 #include "criminowl/math/safenormalize.hpp"

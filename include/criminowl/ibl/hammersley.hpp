@@ -4,7 +4,7 @@
 //      C++ only: uint32_t bitfieldReverse32(uint32_t v) (GLSL's built-in bitfieldReverse)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include <cstdint>
 

@@ -5,7 +5,7 @@
 //      glm::vec<3, T> tangentToWorld(glm::vec<3, T> v, glm::vec<3, T> N)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/brdf/D_GGX_Perceptual.hpp"
 #include "criminowl/math/constants.hpp"

@@ -3,7 +3,7 @@
 // use: glm::vec<2, T> integrateBRDF(T NoV, T roughness, int samples)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/brdf/G_SchlickGGX.hpp"
 #include "criminowl/ibl/hammersley.hpp"

@@ -3,7 +3,7 @@
 // use: T prefilterLod(T pdf, T faceSize, T samples)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/math/constants.hpp"
 

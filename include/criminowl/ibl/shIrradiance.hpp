@@ -4,7 +4,7 @@
 //      T shIrradiance(glm::vec<3, T> n, glm::vec<4, T> c0, glm::vec<4, T> c1, T c8)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/math/constants.hpp"
 #include "criminowl/math/safenormalize.hpp"

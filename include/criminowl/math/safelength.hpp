@@ -3,7 +3,7 @@
 // use: T safelength(glm::vec<2, T> p)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/math/constants.hpp"
 

@@ -3,7 +3,7 @@
 // use: glm::vec<3, T> safenormalize(glm::vec<3, T> v)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/math/constants.hpp"
 

@@ -3,7 +3,7 @@
 // use: T safesmoothstep(T edge0, T edge1, T x)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/math/constants.hpp"
 

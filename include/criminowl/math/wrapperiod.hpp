@@ -3,7 +3,7 @@
 // use: T wrapperiod(T x, T period)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/math/constants.hpp"
 

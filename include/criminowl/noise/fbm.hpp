@@ -3,7 +3,7 @@
 // use: T fbm(glm::vec<3, T> p, T octaves, T lacunarity, T gain)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/noise/gradientnoise.hpp"
 

@@ -21,7 +21,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 #include <type_traits>
 
 #include "criminowl/noise/pcg3d.hpp"

@@ -9,7 +9,7 @@
 #pragma once
 
 #include <cstdint>
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 // For the noise's hot-path helpers: its loops vectorise only with their whole body inlined, which
 // GCC's heuristics do not always do for calls nested this deep.

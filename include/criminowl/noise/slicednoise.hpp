@@ -3,7 +3,7 @@
 // use: T slicednoise(glm::vec<3, T> p, T octaves, T cap, T fuzz)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/math/constants.hpp"
 #include "criminowl/math/safesmoothstep.hpp"

@@ -3,7 +3,7 @@
 // use: T strands(glm::vec<3, T> p, T yScale, T octaves, T cap, T fuzz)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/noise/slicednoise.hpp"
 

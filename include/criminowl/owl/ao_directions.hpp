@@ -7,7 +7,7 @@
 #include <cmath>
 #include <vector>
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 namespace criminowl::owl {
 

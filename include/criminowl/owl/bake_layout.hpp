@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/owl/owl_wood.hpp"
 #include "criminowl/wood/WoodParams.hpp"

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/ibl/cubeFaceToDir.hpp"
 #include "criminowl/ibl/iblConstants.hpp"

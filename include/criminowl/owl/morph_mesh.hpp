@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <vector>
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/geometry/EyeFrame.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/math/safenormalize.hpp"
 

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/geometry/EyeFrame.hpp"
 #include "criminowl/geometry/blendTessellation.hpp"

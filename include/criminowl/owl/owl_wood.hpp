@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/geometry/EyeFrame.hpp"
 #include "criminowl/geometry/eyeMask.hpp"

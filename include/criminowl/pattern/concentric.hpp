@@ -3,7 +3,7 @@
 // use: T concentric(glm::vec<2, T> p, T fuzz, T gap, T thickness)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/math/constants.hpp"
 #include "criminowl/math/safelength.hpp"

@@ -3,7 +3,7 @@
 // use: T eye(glm::vec<2, T> p, T fuzz, T gap, T thickness, T warp, T exponent)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/math/constants.hpp"
 #include "criminowl/math/safelength.hpp"

@@ -3,7 +3,7 @@
 // use: T smoothpulse(T e0, T e1, T e2, T e3, T x)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/math/safesmoothstep.hpp"
 

@@ -3,7 +3,7 @@
 // use: T spte(T edge0, T edge1, T fuzz, T period, T x)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/math/constants.hpp"
 #include "criminowl/math/safesmoothstep.hpp"

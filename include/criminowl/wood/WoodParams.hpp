@@ -12,7 +12,7 @@
 // tolerances from the defaults themselves.
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include <cstddef>
 #include <type_traits>

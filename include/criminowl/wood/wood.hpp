@@ -5,7 +5,7 @@
 //      glm::vec<4, T> woodDefault(glm::vec<3, T> p)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/wood/WoodParams.hpp"
 #include "criminowl/wood/woodBase.hpp"

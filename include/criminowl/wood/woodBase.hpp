@@ -6,7 +6,7 @@
 //      T woodBaseDefault(glm::vec<3, T> p)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/math/safesmoothstep.hpp"
 #include "criminowl/noise/fbm.hpp"

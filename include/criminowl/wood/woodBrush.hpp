@@ -4,7 +4,7 @@
 //      T woodBrush(glm::vec<3, T> p, const WoodParams& w); T woodBrushDefault(glm::vec<3, T> p)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/math/constants.hpp"
 #include "criminowl/noise/gradientnoise.hpp"

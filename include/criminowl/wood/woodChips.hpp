@@ -3,7 +3,7 @@
 // use: T woodChips(glm::vec<3, T> p, const WoodParams& w); T woodChipsDefault(glm::vec<3, T> p)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/noise/slicednoise.hpp"
 #include "criminowl/wood/WoodParams.hpp"

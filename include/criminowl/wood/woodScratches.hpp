@@ -4,7 +4,7 @@
 //      T woodScratchesDefault(glm::vec<3, T> p)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/noise/slicednoise.hpp"
 #include "criminowl/wood/WoodParams.hpp"

@@ -3,7 +3,7 @@
 // use: T woodVeins(glm::vec<3, T> p, const WoodParams& w); T woodVeinsDefault(glm::vec<3, T> p)
 #pragma once
 
-#include <glm/glm.hpp>
+#include "criminowl/scalar.hpp"
 
 #include "criminowl/noise/strands.hpp"
 #include "criminowl/wood/WoodParams.hpp"
