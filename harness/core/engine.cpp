@@ -317,7 +317,7 @@ double ulp_distance(double value, double reference) {
 double half_ulp_distance(double value, double reference) {
   if (std::isnan(value) || std::isnan(reference)) return (std::isnan(value) && std::isnan(reference)) ? 0 : INFINITY;
   if (std::isinf(value) || std::isinf(reference)) return value == reference ? 0 : INFINITY;
-  const double r = std::fabs(double(criminowl::round_to_half(float(reference))));
+  const double r = std::fabs(double(criminowl::round_to_half(float(criminowl::harness::round_to_float(reference)))));
   double spacing = 0x1p-24;
   if (r >= 0x1p-14) {
     int exponent = 0;
