@@ -271,23 +271,18 @@ std::vector<double> evaluate(const FunctionSpec& spec, Backend backend, const In
     case Backend::Cpu64:
       for (size_t i = 0; i < inputs.size(); ++i) spec.cpu64(inputs.sample(i), out.data() + i * size_t(out_n));
       return out;
-    case Backend::Cpu32: {
-      std::vector<float> in(static_cast<size_t>(in_n)), res(static_cast<size_t>(out_n));
-      for (size_t i = 0; i < inputs.size(); ++i) {
-        const double* v = inputs.sample(i);
-        for (int k = 0; k < in_n; ++k) in[size_t(k)] = float(v[k]);
-        spec.cpu32(in.data(), res.data());
-        for (int c = 0; c < out_n; ++c) out[i * size_t(out_n) + size_t(c)] = res[size_t(c)];
-      }
-      return out;
-    }
+    case Backend::Cpu32:
     case Backend::Cpu16: {
-      if (!spec.cpu16) throw std::invalid_argument(spec.name + " has no half instantiation of its mirror (cpu16)");
+      // The float and the half mirror both take and give floats (a half is exactly a float).
+      const bool half = backend == Backend::Cpu16;
+      if (half && !spec.cpu16)
+        throw std::invalid_argument(spec.name + " has no half instantiation of its mirror (cpu16)");
+      const Cpu32Fn& mirror = half ? spec.cpu16 : spec.cpu32;
       std::vector<float> in(static_cast<size_t>(in_n)), res(static_cast<size_t>(out_n));
       for (size_t i = 0; i < inputs.size(); ++i) {
         const double* v = inputs.sample(i);
         for (int k = 0; k < in_n; ++k) in[size_t(k)] = float(v[k]);
-        spec.cpu16(in.data(), res.data());
+        mirror(in.data(), res.data());
         for (int c = 0; c < out_n; ++c) out[i * size_t(out_n) + size_t(c)] = res[size_t(c)];
       }
       return out;
@@ -301,30 +296,31 @@ std::vector<double> evaluate(const FunctionSpec& spec, Backend backend, const In
   return out;
 }
 
-double ulp_distance(double value, double reference) {
+namespace {
+// |value - reference| in units of the spacing, at the reference rounded to the format, of a binary
+// format of `digits` significant bits whose smallest normal is `min_normal` (below it, the
+// subnormals' fixed spacing). Infinite when exactly one side is NaN or Inf.
+double format_ulps(double value, double reference, double rounded, int digits, double min_normal) {
   if (std::isnan(value) || std::isnan(reference)) return (std::isnan(value) && std::isnan(reference)) ? 0 : INFINITY;
   if (std::isinf(value) || std::isinf(reference)) return value == reference ? 0 : INFINITY;
-  const double r = std::fabs(double(criminowl::harness::round_to_float(reference)));
-  double spacing = kFltTrueMin;
-  if (r >= kFltMin) {
+  const double r = std::fabs(rounded);
+  double spacing = std::ldexp(min_normal, 1 - digits);
+  if (r >= min_normal) {
     int exponent = 0;
-    std::frexp(r, &exponent);  // r = m 2^exponent, m in [0.5, 1): float spacing 2^(exponent - 24)
-    spacing = std::ldexp(1.0, exponent - 24);
+    std::frexp(r, &exponent);  // r = m 2^exponent, m in [0.5, 1): spacing 2^(exponent - digits)
+    spacing = std::ldexp(1.0, exponent - digits);
   }
   return std::fabs(value - reference) / spacing;
 }
+}  // namespace
+
+double ulp_distance(double value, double reference) {
+  return format_ulps(value, reference, criminowl::harness::round_to_float(reference), 24, kFltMin);
+}
 
 double half_ulp_distance(double value, double reference) {
-  if (std::isnan(value) || std::isnan(reference)) return (std::isnan(value) && std::isnan(reference)) ? 0 : INFINITY;
-  if (std::isinf(value) || std::isinf(reference)) return value == reference ? 0 : INFINITY;
-  const double r = std::fabs(double(criminowl::round_to_half(float(criminowl::harness::round_to_float(reference)))));
-  double spacing = 0x1p-24;
-  if (r >= 0x1p-14) {
-    int exponent = 0;
-    std::frexp(r, &exponent);  // r = m 2^exponent, m in [0.5, 1): half spacing 2^(exponent - 11)
-    spacing = std::ldexp(1.0, exponent - 11);
-  }
-  return std::fabs(value - reference) / spacing;
+  const float rounded = criminowl::round_to_half(float(criminowl::harness::round_to_float(reference)));
+  return format_ulps(value, reference, rounded, 11, 0x1p-14);
 }
 
 const Tolerance& half_display_tolerance() {

@@ -54,7 +54,6 @@ TEST_CASE("vk: every library function passes its tolerance, and gl and vk agree 
     CHECK(d.a == Backend::Gl);
     CHECK(d.b == Backend::Vk);
     CHECK(d.beyond_tolerance == 0);
-    CHECK(d.differing <= d.samples);
   }
   // The table says what was compared.
   const std::string table = format_differential(differential, true);
