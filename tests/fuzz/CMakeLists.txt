@@ -18,6 +18,7 @@ pkg_check_modules(CRIMINOWL_FUZZ_EPOXY REQUIRED IMPORTED_TARGET epoxy)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(glslang REQUIRED)
+find_package(SPIRV-Tools REQUIRED)
 find_package(CLI11 REQUIRED)
 pkg_check_modules(CRIMINOWL_FUZZ_OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
@@ -34,18 +35,19 @@ set(src ${PROJECT_SOURCE_DIR}/harness)
 file(GLOB CRIMINOWL_FUZZ_IO_SOURCES CONFIGURE_DEPENDS ${src}/io/*.cpp)
 add_library(criminowl_fuzz_harness STATIC ${CRIMINOWL_FUZZ_IO_SOURCES}
   ${src}/owl/render_params.cpp ${src}/gpu/environment.cpp
-  ${src}/core/glsl_signature.cpp ${src}/core/shader.cpp
+  ${src}/core/glsl_signature.cpp ${src}/core/shader.cpp ${src}/core/spirv.cpp
   ${src}/cli/cli_app.cpp)
 target_include_directories(criminowl_fuzz_harness PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(criminowl_fuzz_harness
   PUBLIC criminowl::mirror nlohmann_json::nlohmann_json CLI11::CLI11 PkgConfig::CRIMINOWL_FUZZ_EPOXY Threads::Threads
-  glslang::glslang glslang::glslang-default-resource-limits ${CMAKE_DL_LIBS}
+  glslang::glslang glslang::glslang-default-resource-limits glslang::SPIRV SPIRV-Tools-static ${CMAKE_DL_LIBS}
   PRIVATE criminowl_options)
 target_compile_options(criminowl_fuzz_harness PRIVATE ${CRIMINOWL_FUZZ_FLAGS}
   -fsanitize=fuzzer-no-link,address,undefined)
 # Debian's glslang is built without RTTI: UBSan's vptr check, which needs its classes' typeinfo,
 # stays off where they are used.
-set_source_files_properties(${src}/core/glsl_signature.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+set_source_files_properties(${src}/core/glsl_signature.cpp ${src}/core/spirv.cpp PROPERTIES COMPILE_OPTIONS
+  -fno-sanitize=vptr)
 
 set(CRIMINOWL_FUZZ_TARGETS csv obj obj_sequence params glsl environment cli)
 set(CRIMINOWL_FUZZ_ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1"

@@ -2,7 +2,9 @@
 // reads it (load_user_function, harness/core/user_function.cpp, less its registry entry): the
 // file #included by a wrapper and expanded (ShaderLibrary::expand, harness/core/shader.hpp), its
 // functions' signatures read by glslang (read_glsl_functions, harness/core/glsl_signature.hpp) and
-// one picked by name and signature (select_glsl_function).
+// one picked by name and signature (select_glsl_function); then, as `--backend vk` does, the file
+// compiled for Vulkan with a main() that calls the function, to SPIR-V and through spirv-tools'
+// validator (compile_compute_spirv, harness/core/spirv.hpp).
 //
 // Input: the function's name on the first line, the signature on the second (often empty), then
 // the GLSL file, written to a scratch file user.glsl; its #includes find criminowl's GLSL library.
@@ -17,6 +19,7 @@
 
 #include "harness/core/glsl_signature.hpp"
 #include "harness/core/shader.hpp"
+#include "harness/core/spirv.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
 namespace criminowl::fuzz {
@@ -40,6 +43,13 @@ inline int fuzz_glsl(const uint8_t* data, size_t size) {
         harness::select_glsl_function(functions, name, signature, "user.glsl", file.string());
     require(f.name == name && f.result && !f.params.empty(), "select_glsl_function chose what it cannot run");
     for (const auto& p : f.params) require(p.value.has_value(), "select_glsl_function: a parameter it cannot pass");
+    std::string call = "layout(local_size_x = 1) in;\nvoid main() {\n  " + name + "(";
+    for (size_t i = 0; i < f.params.size(); ++i) call += (i ? ", " : "") + f.params[i].type + "(0)";
+    call += ");\n}\n";
+    const harness::ShaderSource vulkan = library.expand(
+        "#version 450 core\n#include \"" + file.string() + "\"\n" + call, "<vulkan call of " + name + ">");
+    const std::vector<uint32_t> spirv = harness::compile_compute_spirv(vulkan, name);
+    require(!spirv.empty() && spirv[0] == 0x07230203u, "compile_compute_spirv: no SPIR-V magic number");
   } catch (const harness::ShaderError& e) {
     require_names(e.what(), ": ");
   } catch (const std::invalid_argument& e) {
