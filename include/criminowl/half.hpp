@@ -50,6 +50,11 @@ class half {
   half(int i) : v_(round_to_half(float(i))) {}
   half(unsigned u) : v_(round_to_half(float(u))) {}
   operator float() const { return v_; }  // exact
+  // To an integer, saturating, NaN to 0, as GPUs convert (GLSL leaves an out-of-range conversion
+  // undefined). The mirrors' guards keep a float in range before they convert it, but half's range
+  // is smaller: the noise's period of 65536 is infinite in half, and a NaN cell must still hash.
+  explicit operator int() const { return int(saturate(-2147483648.0, 2147483647.0)); }
+  explicit operator unsigned() const { return unsigned(saturate(0.0, 4294967295.0)); }
 
   // The 16 bits (sign, 5 exponent bits, 10 fraction bits).
   uint16_t bits() const;
@@ -104,6 +109,10 @@ class half {
   friend bool operator!=(half a, half b) { return a.v_ != b.v_; }
 
  private:
+  double saturate(double lo, double hi) const {
+    if (std::isnan(v_)) return 0.0;
+    return std::trunc(std::fmin(std::fmax(double(v_), lo), hi));
+  }
   float v_;  // always exactly a binary16 value (uninitialised by default, as a float)
 };
 

@@ -164,3 +164,14 @@ TEST_CASE("cpu16: every library function runs in half, display accuracy where ha
   for (size_t i = 0; i < exact.size(); ++i) worst = std::max(worst, std::fabs(in_half[i] - exact[i]));
   CHECK(worst > 10.0 / 255.0);
 }
+
+TEST_CASE("half: conversions to int and unsigned saturate, NaN to 0", "[half]") {
+  CHECK(int(half(-3.75f)) == -3);
+  CHECK(int(half(65504.0f)) == 65504);
+  CHECK(int(half(INFINITY)) == 2147483647);
+  CHECK(int(half(-INFINITY)) == -2147483647 - 1);
+  CHECK(int(half(NAN)) == 0);
+  CHECK(unsigned(half(-1.0f)) == 0u);
+  CHECK(unsigned(half(INFINITY)) == 4294967295u);
+  CHECK(unsigned(half(2.5f)) == 2u);
+}
