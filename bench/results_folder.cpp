@@ -19,15 +19,6 @@ namespace {
 
 const char* const kRunRecord = "run.json";
 
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return text;
-}
-
 std::string mode_name(const Options& o) { return o.quick ? "quick" : "full"; }
 
 // What shows `dir` to hold a full run's results ("run.json says mode full, <date>"), for the error
@@ -174,6 +165,15 @@ void write_results(const fs::path& dir, const std::vector<Table>& tables, const 
     if (!created.empty()) fs::remove_all(created, ec);
     throw;
   }
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return text;
 }
 
 }  // namespace criminowl::bench

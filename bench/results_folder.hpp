@@ -30,4 +30,7 @@ void refuse_to_overwrite_full_run(const std::filesystem::path& dir, const Option
 void write_results(const std::filesystem::path& dir, const std::vector<Table>& tables, const Device& device,
                    const Options& options, double seconds);
 
+// The current time in UTC, ISO 8601: "2026-12-17T10:36:18Z".
+std::string utc_now();
+
 }  // namespace criminowl::bench

@@ -310,15 +310,6 @@ Verdict judge(const std::vector<Sample>& samples, const PhaseResult& phase) {
 
 // ---- the results ---------------------------------------------------------------------------------
 
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return text;
-}
-
 std::string mode_line(const Args& a) {
   return std::string(a.quick ? "quick" : "full") + ", " + std::to_string(a.checks) + " checks, " +
          std::to_string(a.vk_checks) + " vk checks, " + std::to_string(a.renders) + " renders, " +
