@@ -8,6 +8,7 @@
 // function's own arithmetic, in ns per evaluation.
 #include <epoxy/gl.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "bench/bench.hpp"
@@ -15,6 +16,7 @@
 #include "harness/core/engine.hpp"
 #include "harness/core/gl_context.hpp"
 #include "harness/core/shader.hpp"
+#include "harness/core/vk_context.hpp"
 
 namespace criminowl::bench {
 
@@ -68,6 +70,10 @@ std::string topic_of(const h::FunctionSpec& spec) {
   return a == std::string::npos || b == std::string::npos ? "user" : spec.glsl_include.substr(a + 1, b - a - 1);
 }
 
+// The half columns' random samples: a tenth of the GPU's (cpu16 is a software half, about 30 times
+// slower than float), at least 2^16.
+size_t half_samples(size_t samples) { return std::max(samples / 10, size_t(1) << 16); }
+
 }  // namespace
 
 std::vector<Table> datasheet_section(Context& context) {
@@ -84,9 +90,20 @@ std::vector<Table> datasheet_section(Context& context) {
       "ns_per_eval is below it (the function costs less than the run-to-run variation of moving its words: read "
       "it as an upper bound). Error: `criminowl check` on "
       "the gl backend (the same random inputs plus the grid; extremes count for finiteness only), against cpu64 "
-      "on the exact float inputs.";
-  t.columns = {"function", "topic",    "samples", "ns_per_eval", "ns_min",   "ns_max",  "gross_ns",  "overhead_ns",
-               "noise_ns", "resolved", "clock",   "max_ulp",     "mean_ulp", "max_abs", "tolerance", "pass"};
+      "on the exact float inputs. vk_*: the same check on the vk backend (SPIR-V through glslang on the Vulkan "
+      "device), and gl_vk_max_abs the largest difference between the two GPU paths on the checked samples "
+      "(`criminowl check --differential`). half_*: `criminowl check --backend cpu16 --backend vk-f16` on " +
+      std::to_string(half_samples(samples)) +
+      " random samples (the mirror in criminowl::half, the GLSL in float16_t), at the inputs rounded to half, "
+      "against cpu64 at those inputs, judged against 1/255 (absolute, or relative past 1); half_over is the share "
+      "of checked values over it on either, half_verdict `keeps` when both pass, else `range` where cpu64 passes "
+      "half's 65504 or a result is infinite, `precision` otherwise.";
+  t.columns = {"function", "topic",         "samples",       "ns_per_eval",   "ns_min",     "ns_max",
+               "gross_ns", "overhead_ns",   "noise_ns",      "resolved",      "clock",      "max_ulp",
+               "mean_ulp", "max_abs",       "tolerance",     "pass",          "vk_max_ulp", "vk_max_abs",
+               "vk_pass",  "gl_vk_max_abs", "cpu16_max_abs", "vkf16_max_abs", "half_over",  "half_verdict"};
+  const std::string no_vk = h::vulkan_unavailable_reason();
+  if (!no_vk.empty()) t.note += " No Vulkan device here (" + no_vk + "): the vk and vk-f16 columns are -.";
 
   h::GpuRunner gpu(context.gl, context.library);
   const auto specs = h::library_registry().all();
@@ -134,9 +151,37 @@ std::vector<Table> datasheet_section(Context& context) {
 
     h::CheckOptions check_options;
     check_options.inputs.random = samples;
+    // gl and, on the same inputs, the second compiler path (vk) and the two GPU paths compared.
     check_options.backends = {h::Backend::Gl};
-    const auto rows = h::check({spec}, check_options, &gpu);
+    if (no_vk.empty()) check_options.backends.push_back(h::Backend::Vk);
+    std::vector<h::DifferentialRow> differential;
+    const auto rows = h::check({spec}, check_options, &gpu, &differential);
     const h::ErrorStats& e = rows.front().stats;
+
+    std::string vk_ulp = "-", vk_abs = "-", vk_pass = "-", gl_vk = "-";
+    if (rows.size() > 1) {
+      const h::ErrorStats& v = rows.back().stats;
+      vk_ulp = num(v.max_ulp, 3);
+      vk_abs = num(v.max_abs, 3);
+      vk_pass = v.pass ? "pass" : "FAIL";
+      if (!differential.empty()) gl_vk = num(differential.front().max_abs, 3);
+    }
+    // Half precision: the mirror in half and, with a Vulkan device, the GLSL in float16_t.
+    h::CheckOptions half_options;
+    half_options.inputs.random = half_samples(samples);
+    half_options.backends = {h::Backend::Cpu16};
+    if (no_vk.empty()) half_options.backends.push_back(h::Backend::VkF16);
+    const auto half_rows = h::check({spec}, half_options, &gpu);
+    bool half_pass = true, half_range = false;
+    size_t half_over = 0, half_values = 0;
+    for (const h::CheckRow& r : half_rows) {
+      half_pass = half_pass && r.stats.pass;
+      half_range = half_range || r.stats.past_half_range > 0 || r.stats.inf > 0;
+      half_over = std::max(half_over, r.stats.over_tolerance);
+      half_values = r.stats.checked * size_t(spec->output_components());
+    }
+    const std::string half_verdict = half_pass ? "keeps" : half_range ? "range" : "precision";
+    context.figures["half_pass:" + spec->name] = half_pass ? 1 : 0;
 
     const double net = (gross.median - overhead.median) * per;
     // What the subtraction can resolve: the spread of the overhead's own repetitions.
@@ -145,11 +190,30 @@ std::vector<Table> datasheet_section(Context& context) {
     context.figures["noise:" + spec->name] = noise;
     context.figures["ulp:" + spec->name] = e.max_ulp;
     context.figures["abs:" + spec->name] = e.max_abs;
-    t.add({spec->name, topic_of(*spec), std::to_string(inputs.size()), num(net, 3),
-           num((gross.min - overhead.median) * per, 3), num((gross.max - overhead.median) * per, 3),
-           num(gross.median * per, 3), num(overhead.median * per, 3), num(noise, 3), net > noise ? "yes" : "no",
-           gross.clock, num(e.max_ulp, 3), num(e.mean_ulp, 3), num(e.max_abs, 3), rows.front().tolerance,
-           e.pass ? "pass" : "FAIL"});
+    t.add({spec->name,
+           topic_of(*spec),
+           std::to_string(inputs.size()),
+           num(net, 3),
+           num((gross.min - overhead.median) * per, 3),
+           num((gross.max - overhead.median) * per, 3),
+           num(gross.median * per, 3),
+           num(overhead.median * per, 3),
+           num(noise, 3),
+           net > noise ? "yes" : "no",
+           gross.clock,
+           num(e.max_ulp, 3),
+           num(e.mean_ulp, 3),
+           num(e.max_abs, 3),
+           rows.front().tolerance,
+           e.pass ? "pass" : "FAIL",
+           vk_ulp,
+           vk_abs,
+           vk_pass,
+           gl_vk,
+           num(half_rows.front().stats.max_abs, 3),
+           half_rows.size() > 1 ? num(half_rows.back().stats.max_abs, 3) : "-",
+           num(half_values ? double(half_over) / double(half_values) : 0.0, 3),
+           half_verdict});
     ++done;
     progress("datasheet", std::to_string(done) + "/" + std::to_string(specs.size()) + " " + spec->name + ": " +
                               num(net, 3) + " ns/eval, max ulp " + num(e.max_ulp, 3));

@@ -306,7 +306,8 @@ name      a library function (see functions()), or with source= the GLSL functio
 inputs    a dict from input column name to a 1-D array of N values; a vector argument may also be
           given by its name as an (N, k) array ("p": shape (N, 3) is p.x, p.y, p.z). Floats are
           rounded to float32, as the shader receives them; int and uint columns must hold integers.
-backend   "gl" (default), "gl-frag", "vk", "cpu32" or "cpu64" (a GLSL source: the GPU ones only)
+backend   "gl" (default), "gl-frag", "vk", "vk-f16", "cpu32", "cpu64" or "cpu16" (a GLSL source: the
+          GPU ones only; vk-f16 and cpu16 round the inputs to half)
 source    path (str or os.PathLike) of your GLSL file; its #includes resolve against its own
           directory, then include_dirs, then criminowl's GLSL library
 include_dirs  directories searched for the source's #includes
@@ -357,8 +358,8 @@ PYBIND11_MODULE(criminowl, m) {
         for (const h::Backend b : h::all_backends()) names.push_back(h::backend_name(b));
         return names;
       },
-      "The backend names: cpu64, cpu32, gl, gl-frag, vk, cpu16 (vk needs a Vulkan device: vulkan(); cpu16 is "
-      "the mirror in half).");
+      "The backend names: cpu64, cpu32, gl, gl-frag, vk, cpu16, vk-f16 (vk and vk-f16 need a Vulkan "
+      "device: vulkan(); cpu16 is the mirror in half, vk-f16 the GLSL in float16_t).");
   m.def("renderer", &renderer, "The GL context's renderer, version and platform (makes the context).");
   m.def(
       "vulkan",

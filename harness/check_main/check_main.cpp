@@ -58,7 +58,8 @@ void add_options(CLI::App& app, Args& args) {
       ->allow_extra_args(false);
   // One value per --backend (repeat it, or separate with commas), so that it cannot swallow names.
   app.add_option("--backend,-b", args.backends,
-                 "cpu64, cpu32, gl, gl-frag, vk, cpu16 (default: all but cpu16, vk where a Vulkan device exists)")
+                 "cpu64, cpu32, gl, gl-frag, vk, cpu16, vk-f16 (default: all but cpu16 and vk-f16, vk where a Vulkan "
+                 "device exists)")
       ->allow_extra_args(false)
       ->delimiter(',');
   app.add_option("--samples,-n", args.samples, "Seeded random samples per function")
@@ -115,7 +116,8 @@ std::vector<h::Backend> select_backends(const std::vector<std::string>& names) {
   for (const auto& name : names) {
     const auto backend = h::parse_backend(name);
     if (!backend)
-      throw std::invalid_argument("unknown backend \"" + name + "\" (expected cpu64, cpu32, gl, gl-frag, vk or cpu16)");
+      throw std::invalid_argument("unknown backend \"" + name +
+                                  "\" (expected cpu64, cpu32, gl, gl-frag, vk, cpu16 or vk-f16)");
     if (std::find(backends.begin(), backends.end(), *backend) == backends.end()) backends.push_back(*backend);
   }
   return backends;

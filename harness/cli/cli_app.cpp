@@ -46,7 +46,7 @@ CLI::App* add_eval_command(CLI::App& app, EvalArgs& eval_args) {
                               "List the functions: name, input columns, output columns, summary (TAB separated)");
   eval->add_option("function", eval_args.function, "The function to evaluate")->excludes(list);
   eval->add_option("--backend,-b", eval_args.backend,
-                   "cpu64, cpu32, gl, gl-frag, vk or cpu16 (default: cpu64, or gl for a --source function)")
+                   "cpu64, cpu32, gl, gl-frag, vk, cpu16 or vk-f16 (default: cpu64, or gl for a --source function)")
       ->excludes(list);
   eval->add_option("--in,-i", eval_args.in, "Input CSV: a header naming the input columns, then rows; - is stdin")
       ->capture_default_str()
@@ -69,7 +69,8 @@ CLI::App* add_check_command(CLI::App& app, CheckArgs& check_args) {
   // One value per --backend (repeat it, or separate with commas), so that it cannot swallow names.
   check
       ->add_option("--backend,-b", check_args.backends,
-                   "cpu64, cpu32, gl, gl-frag, vk, cpu16 (default: all but cpu16, vk where a Vulkan device exists)")
+                   "cpu64, cpu32, gl, gl-frag, vk, cpu16, vk-f16 (default: all but cpu16 and vk-f16, vk where a Vulkan "
+                   "device exists)")
       ->allow_extra_args(false)
       ->delimiter(',');
   check->add_option("--csv", check_args.csv, "Also write the table as CSV to this file (- is stdout)");

@@ -70,7 +70,8 @@ std::unique_ptr<h::GpuRunner> make_gpu(const std::vector<h::Backend>& backends, 
   try {
     return h::make_gpu_runner(backends, library, out);
   } catch (const h::VulkanUnavailable& e) {
-    throw UsageError(std::string("--backend vk: ") + e.what());
+    const bool plain = std::find(backends.begin(), backends.end(), h::Backend::Vk) != backends.end();
+    throw UsageError(std::string(plain ? "--backend vk: " : "--backend vk-f16: ") + e.what());
   }
 }
 

@@ -14,12 +14,18 @@ namespace criminowl::harness {
 constexpr int kComputeGroupSize = 64;
 
 // Where a compute wrapper runs: OpenGL (uniforms), or Vulkan through SPIR-V (descriptor set 0 and
-// push constants, GLSL 4.50 with Vulkan's rules).
-enum class ComputeTarget { OpenGL, Vulkan };
+// push constants, GLSL 4.50 with Vulkan's rules), or Vulkan with the function computed in
+// float16_t (GL_EXT_shader_explicit_arithmetic_types_float16; the library before
+// kHalfWrapperMarker is to be rewritten by to_float16_glsl, the wrapper after it is not).
+enum class ComputeTarget { OpenGL, Vulkan, VulkanFloat16 };
+
+// The line of a VulkanFloat16 wrapper that ends the included library and starts its own code.
+constexpr const char* kHalfWrapperMarker = "// criminowl: the wrapper's own code, in explicit types";
 
 // GLSL 4.50 compute shader: binding 0 `uint words[]` inputs (components per sample, in order),
 // binding 1 `uint words[]` outputs; uCount samples from uFirst: uniforms on OpenGL, the push
-// constants {uint first; uint count;} on Vulkan.
+// constants {uint first; uint count;} on Vulkan. On VulkanFloat16 each float argument is converted
+// to float16_t (exact: the host rounds the inputs to half) and the float16_t result back to float.
 std::string compute_wrapper(const FunctionSpec& spec, ComputeTarget target = ComputeTarget::OpenGL);
 
 // GLSL 4.10 fragment shader: one sample per pixel, row-major in a texture of width uWidth; the

@@ -25,8 +25,8 @@ std::string number(double v, int precision = 3) {
 }  // namespace
 
 const std::vector<Backend>& all_backends() {
-  static const std::vector<Backend> backends = {Backend::Cpu64,  Backend::Cpu32, Backend::Gl,
-                                                Backend::GlFrag, Backend::Vk,    Backend::Cpu16};
+  static const std::vector<Backend> backends = {Backend::Cpu64, Backend::Cpu32, Backend::Gl,   Backend::GlFrag,
+                                                Backend::Vk,    Backend::Cpu16, Backend::VkF16};
   return backends;
 }
 
@@ -46,6 +46,7 @@ std::string backend_name(Backend b) {
     case Backend::GlFrag: return "gl-frag";
     case Backend::Vk: return "vk";
     case Backend::Cpu16: return "cpu16";
+    case Backend::VkF16: return "vk-f16";
   }
   return "?";
 }
@@ -57,8 +58,18 @@ std::optional<Backend> parse_backend(const std::string& name) {
 }
 
 bool backend_needs_gl(Backend b) { return b == Backend::Gl || b == Backend::GlFrag; }
-bool backend_needs_vulkan(Backend b) { return b == Backend::Vk; }
+bool backend_needs_vulkan(Backend b) { return b == Backend::Vk || b == Backend::VkF16; }
 bool backend_is_gpu(Backend b) { return backend_needs_gl(b) || backend_needs_vulkan(b); }
+bool backend_is_half(Backend b) { return b == Backend::Cpu16 || b == Backend::VkF16; }
+
+InputSet half_inputs(const FunctionSpec& spec, const InputSet& inputs) {
+  InputSet out = inputs;
+  const std::vector<ScalarKind> kinds = spec.input_kinds();
+  const size_t n = size_t(inputs.components);
+  for (size_t i = 0; i < out.values.size(); ++i)
+    if (kinds[i % n] == ScalarKind::Float) out.values[i] = criminowl::round_to_half(float(out.values[i]));
+  return out;
+}
 
 void InputSet::add(const double* v, SampleKind kind, std::string name) {
   values.insert(values.end(), v, v + components);
@@ -71,6 +82,7 @@ namespace {
 constexpr double kFltMax = double(std::numeric_limits<float>::max());
 constexpr double kFltMin = double(std::numeric_limits<float>::min());
 constexpr double kFltTrueMin = double(std::numeric_limits<float>::denorm_min());
+constexpr double kHalfMax = 65504.0;
 
 // the extreme set (docs/design.md).
 const std::vector<std::pair<const char*, double>>& generic_extreme_values() {
@@ -292,6 +304,9 @@ std::vector<double> evaluate(const FunctionSpec& spec, Backend backend, const In
     case Backend::Vk:
       if (!gpu) throw std::invalid_argument(backend_name(backend) + " needs a GpuRunner");
       return gpu->run(spec, backend, inputs);
+    case Backend::VkF16:  // rounded here, so the shader's conversion to float16_t is exact
+      if (!gpu) throw std::invalid_argument(backend_name(backend) + " needs a GpuRunner");
+      return gpu->run(spec, backend, half_inputs(spec, inputs));
   }
   return out;
 }
@@ -322,6 +337,10 @@ double half_ulp_distance(double value, double reference) {
   const float rounded = criminowl::round_to_half(float(criminowl::harness::round_to_float(reference)));
   return format_ulps(value, reference, rounded, 11, 0x1p-14);
 }
+
+// 1/255 in half's ULP: 8 ULP of [0.5, 1) (2^-11), more below; past 1, relative 1/255 of [1, 2)
+// (ULP 2^-10) is 4 to 8 ULP, and the same in every binade above.
+const char* const kHalfToleranceName = "half: 1/255 abs, rel past 1 (4-8 half-ULP from 0.5 up)";
 
 const Tolerance& half_display_tolerance() {
   static const Tolerance t{0, 1.0 / 255.0, 1.0 / 255.0,
@@ -407,8 +426,14 @@ ErrorStats compare_with(const FunctionSpec& spec, const InputSet& inputs, const 
         ++ulp_count;
       }
       const bool ok = judge.tolerance.accepts(ulp, abs_error, rel);
+      const bool past_half = judge.half && std::fabs(r) > kHalfMax;
+      s.past_half_range += past_half;
       if (!ok) ++s.over_tolerance;
-      mark(i, size_t(c), ok ? "largest abs error" : "over tolerance", !ok, abs_error);
+      mark(i, size_t(c),
+           ok          ? "largest abs error"
+           : past_half ? "over tolerance (cpu64 past half's 65504)"
+                       : "over tolerance",
+           !ok, abs_error);
     }
   }
   s.mean_ulp = ulp_count ? ulp_sum / double(ulp_count) : 0;
@@ -532,24 +557,32 @@ std::vector<CheckRow> check(const std::vector<const FunctionSpec*>& functions, c
     std::vector<double> float_mirror;    // cpu32, computed once when a GPU row needs it
     std::vector<double> gl_out, vk_out;  // kept for the differential
     double gl_error = 0, vk_error = 0;
+    // The half backends' inputs and reference (cpu64 at the half inputs), made once when asked.
+    std::optional<InputSet> at_half;
+    std::vector<double> half_reference;
     for (Backend backend : options.backends) {
+      const bool half = backend_is_half(backend);
+      if (half && !at_half) {
+        at_half = half_inputs(*spec, inputs);
+        half_reference = evaluate(*spec, Backend::Cpu64, *at_half, nullptr);
+      }
+      const InputSet& in = half ? *at_half : inputs;
       if (gpu) gpu->prepare(*spec, backend);  // compile outside the timed region
       const auto start = std::chrono::steady_clock::now();
-      const std::vector<double> out = backend == Backend::Cpu64 ? reference : evaluate(*spec, backend, inputs, gpu);
+      const std::vector<double> out = backend == Backend::Cpu64 ? reference : evaluate(*spec, backend, in, gpu);
       const auto stop = std::chrono::steady_clock::now();
       CheckRow row;
       row.function = spec->name;
       row.backend = backend;
-      const bool half = backend == Backend::Cpu16;
-      row.stats = half ? compare_with(*spec, inputs, out, reference, Judgement{half_display_tolerance(), false, true})
+      row.stats = half ? compare_with(*spec, in, out, half_reference, Judgement{half_display_tolerance(), false, true})
                        : compare(*spec, inputs, out, reference);
-      if (backend_is_gpu(backend)) {
+      if (backend_is_gpu(backend) && !half) {
         if (float_mirror.empty()) float_mirror = evaluate(*spec, Backend::Cpu32, inputs, nullptr);
         row.stats.max_abs_vs_cpu32 = max_abs_difference(*spec, inputs, out, float_mirror);
       }
-      row.tolerance = half ? "half: " + half_display_tolerance().describe() : spec->error_tolerance.describe();
+      row.tolerance = half ? kHalfToleranceName : spec->error_tolerance.describe();
       row.seconds = std::chrono::duration<double>(stop - start).count();
-      if (row.stats.worst) row.worst_input = describe_sample(*spec, inputs, *row.stats.worst);
+      if (row.stats.worst) row.worst_input = describe_sample(*spec, in, *row.stats.worst);
       if (gl_side && backend == *gl_side) {
         gl_out = out;
         gl_error = row.stats.max_abs;

@@ -23,21 +23,25 @@ class GlContext;
 class ShaderLibrary;
 
 // `vk` runs the compute wrapper as SPIR-V on a Vulkan device (harness/core/vk_context.hpp).
-// `cpu16` runs the mirror in half (criminowl::half): the inputs rounded to half, every operation
-// rounded to half. It is asked for by name only (no default list has it), and it is judged by
-// kHalfDisplayTolerance against cpu64 at the float inputs, its ULP counted in half's spacing.
-enum class Backend { Cpu64, Cpu32, Gl, GlFrag, Vk, Cpu16 };
-// Every backend, vk and cpu16 included, in this order.
+// The half backends: `cpu16` runs the mirror in half (criminowl::half), every operation rounded to
+// half; `vk-f16` runs the GLSL rewritten in float16_t (half_glsl.hpp) on a Vulkan device with
+// shaderFloat16. Both take the inputs rounded to half (half_inputs), are asked for by name only
+// (no default list has them), and are judged by half_display_tolerance() against cpu64 at those
+// same half inputs, so that the error is the arithmetic's, not the rounding of the inputs; their
+// ULP are counted in half's spacing.
+enum class Backend { Cpu64, Cpu32, Gl, GlFrag, Vk, Cpu16, VkF16 };
+// Every backend, vk, cpu16 and vk-f16 included, in this order.
 const std::vector<Backend>& all_backends();
 // The backends a check runs when none is named: cpu64, cpu32, gl and gl-frag, then vk where a
 // Vulkan device exists (the first call looks for one). `note`, when given, is set to why vk was
 // left out (empty when it was not).
 std::vector<Backend> default_backends(std::string* note = nullptr);
-std::string backend_name(Backend b);  // "cpu64", "cpu32", "gl", "gl-frag", "vk", "cpu16"
+std::string backend_name(Backend b);  // "cpu64", "cpu32", "gl", "gl-frag", "vk", "cpu16", "vk-f16"
 std::optional<Backend> parse_backend(const std::string& name);
 bool backend_needs_gl(Backend b);      // gl and gl-frag: a GL context
-bool backend_needs_vulkan(Backend b);  // vk
-bool backend_is_gpu(Backend b);        // gl, gl-frag and vk: run by GpuRunner, no C++ mirror needed
+bool backend_needs_vulkan(Backend b);  // vk and vk-f16
+bool backend_is_gpu(Backend b);        // gl, gl-frag, vk, vk-f16: run by GpuRunner, no C++ mirror needed
+bool backend_is_half(Backend b);       // cpu16 and vk-f16
 
 // Where a sample came from. Random and grid samples lie in the domain and are held to the
 // tolerance; extremes are held to finiteness and the documented range only (their accuracy is
@@ -66,6 +70,10 @@ struct InputOptions {
 
 // Rounds every float component to float and every int component to an integer.
 InputSet make_inputs(const FunctionSpec& spec, const InputOptions& options);
+
+// The same samples with every float component rounded to half (ties to even; past 65504, infinite):
+// what the half backends compute on.
+InputSet half_inputs(const FunctionSpec& spec, const InputSet& inputs);
 
 // One named column of values (an input column such as "p.x", or an output column "out.y").
 struct Column {
@@ -120,6 +128,9 @@ struct ErrorStats {
   size_t nan = 0, inf = 0;
   size_t out_of_range = 0;  // results outside the documented range
   size_t over_tolerance = 0;
+  // Half backends: checked result components whose cpu64 value is past half's largest, 65504
+  // (no half result can be within 1/255 of it: the function breaks by range there).
+  size_t past_half_range = 0;
   // The checked sample with the largest abs error (or the first NaN/Inf or out-of-range sample).
   std::optional<size_t> worst;
   std::string worst_reason;

@@ -17,6 +17,7 @@
 #include "harness/core/gl_context.hpp"
 #include "harness/core/gl_error.hpp"
 #include "harness/core/shader.hpp"
+#include "harness/core/half_glsl.hpp"
 #include "harness/core/spirv.hpp"
 #include "harness/core/vk_context.hpp"
 
@@ -72,7 +73,7 @@ struct GpuRunner::Impl {
   // By GLSL file, function and argument types, so that a user's function of a library function's
   // name, and each overload, is its own.
   std::map<std::tuple<std::string, std::string, std::string, Backend>, Program> programs;
-  std::map<std::tuple<std::string, std::string, std::string>, ComputeProgram> vk_programs;
+  std::map<std::tuple<std::string, std::string, std::string, Backend>, ComputeProgram> vk_programs;
   GLuint vao = 0;
 
   Impl(GlContext* c, const ShaderLibrary& l) : context(c), library(l) {}
@@ -114,22 +115,33 @@ struct GpuRunner::Impl {
     return {spec.glsl_include, spec.glsl_function(), types};
   }
 
-  const ComputeProgram& vk_program(const FunctionSpec& spec) {
-    const auto key = key_of(spec);
+  const ComputeProgram& vk_program(const FunctionSpec& spec, Backend backend) {
+    const auto [include, function, types] = key_of(spec);
+    const auto key = std::make_tuple(include, function, types, backend);
     auto it = vk_programs.find(key);
     if (it != vk_programs.end()) return it->second;
     VulkanDevice& device = shared_vulkan_device();
+    const bool half = backend == Backend::VkF16;
+    const std::string what = spec.name + " (" + backend_name(backend) + ")";
+    if (half && !device.info().float16)
+      throw std::invalid_argument(what + ": the Vulkan device " + device.info().name +
+                                  " has no shaderFloat16, so float16_t arithmetic cannot run on it");
     std::vector<std::filesystem::path> dirs = spec.glsl_dirs;
     dirs.insert(dirs.end(), library.directories().begin(), library.directories().end());
     const ShaderLibrary search(std::move(dirs));
-    const ShaderSource src =
-        search.expand(compute_wrapper(spec, ComputeTarget::Vulkan), "<vulkan compute wrapper of " + spec.name + ">");
-    const std::vector<uint32_t> spirv = compile_compute_spirv(src, spec.name);
-    return vk_programs.emplace(key, device.compile(spirv, 2, 8, spec.name + " (vk)")).first->second;
+    ShaderSource src = search.expand(compute_wrapper(spec, half ? ComputeTarget::VulkanFloat16 : ComputeTarget::Vulkan),
+                                     "<vulkan compute wrapper of " + spec.name + ">");
+    if (half) {  // the library, and a user's file, in float16_t; the wrapper's own code as written
+      const size_t wrapper = src.text.find(kHalfWrapperMarker);
+      if (wrapper == std::string::npos) throw std::logic_error(what + ": the wrapper lost its marker line");
+      src.text = to_float16_glsl(src.text.substr(0, wrapper)) + src.text.substr(wrapper);
+    }
+    const std::vector<uint32_t> spirv = compile_compute_spirv(src, half ? spec.name + " in float16_t" : spec.name);
+    return vk_programs.emplace(key, device.compile(spirv, 2, 8, what)).first->second;
   }
 
-  std::vector<double> run_vulkan(const FunctionSpec& spec, const InputSet& inputs) {
-    const ComputeProgram& prog = vk_program(spec);
+  std::vector<double> run_vulkan(const FunctionSpec& spec, Backend backend, const InputSet& inputs) {
+    const ComputeProgram& prog = vk_program(spec, backend);
     VulkanDevice& device = shared_vulkan_device();
     const int in_n = spec.input_components(), out_n = spec.output_components();
     const auto kinds = spec.input_kinds();
@@ -146,7 +158,8 @@ struct GpuRunner::Impl {
         for (int k = 0; k < in_n; ++k) words[i * size_t(in_n) + size_t(k)] = to_word(v[k], kinds[size_t(k)]);
       }
       device.dispatch(prog, {&words, &results}, {0u, uint32_t(count)},
-                      uint32_t((count + kComputeGroupSize - 1) / kComputeGroupSize), spec.name + " (vk)");
+                      uint32_t((count + kComputeGroupSize - 1) / kComputeGroupSize),
+                      spec.name + " (" + backend_name(backend) + ")");
       for (size_t i = 0; i < count * size_t(out_n); ++i)
         out[first * size_t(out_n) + i] = from_word(results[i], spec.result.kind);
     }
@@ -291,14 +304,14 @@ GpuRunner::~GpuRunner() {
 
 void GpuRunner::prepare(const FunctionSpec& spec, Backend backend) {
   if (backend_needs_vulkan(backend)) {
-    impl_->vk_program(spec);
+    impl_->vk_program(spec, backend);
   } else if (backend_needs_gl(backend)) {
     impl_->program(spec, backend);
   }
 }
 
 std::vector<double> GpuRunner::run(const FunctionSpec& spec, Backend backend, const InputSet& inputs) {
-  if (backend == Backend::Vk) return impl_->run_vulkan(spec, inputs);
+  if (backend_needs_vulkan(backend)) return impl_->run_vulkan(spec, backend, inputs);
   impl_->gl(backend).make_current();
   switch (backend) {
     case Backend::Gl: return impl_->run_compute(spec, inputs);
@@ -319,6 +332,9 @@ std::unique_ptr<GpuRunner> make_gpu_runner(const std::vector<Backend>& backends,
   }
   if (vk) {
     const VulkanDeviceInfo& info = shared_vulkan_device().info();  // first: it may throw
+    if (!info.float16 && std::find(backends.begin(), backends.end(), Backend::VkF16) != backends.end())
+      throw VulkanUnavailable("the Vulkan device " + info.name +
+                              " has no shaderFloat16, so float16_t arithmetic cannot run on it");
     devices << "vulkan: " << info.describe() << std::endl;
     if (!runner) runner = std::make_unique<GpuRunner>(library);
   }

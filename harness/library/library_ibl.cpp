@@ -44,7 +44,8 @@ FunctionSpec& direction_extremes(FunctionSpec& spec) {
 }  // namespace
 
 void register_ibl(Registry& registry) {
-  // T cannot be deduced from an int argument: the float and double evaluators are set explicitly.
+  // T cannot be deduced from an int argument: the float, double and half evaluators are set
+  // explicitly (define<>'s own would all run the double lambda).
   FunctionSpec radical =
       define<float(int)>("radicalInverse", "criminowl/ibl/hammersley.glsl", {"i"},
                          [](int i) { return criminowl::radicalInverse<double>(i); })
@@ -58,6 +59,7 @@ void register_ibl(Registry& registry) {
           .tolerance(Tolerance::absolute(tol::kRadicalInverseAbs, "float(bits) rounds by 2^-25, doubled"));
   radical.cpu32 = [](const float* in, float* out) { out[0] = criminowl::radicalInverse<float>(int(in[0])); };
   radical.cpu64 = [](const double* in, double* out) { out[0] = criminowl::radicalInverse<double>(int(in[0])); };
+  radical.cpu16 = [](const float* in, float* out) { out[0] = criminowl::radicalInverse<criminowl::half>(int(in[0])); };
   registry.add(std::move(radical));
 
   FunctionSpec points =
@@ -85,6 +87,11 @@ void register_ibl(Registry& registry) {
   };
   points.cpu64 = [](const double* in, double* out) {
     const glm::dvec2 p = criminowl::hammersley<double>(int(in[0]), int(in[1]));
+    out[0] = p.x;
+    out[1] = p.y;
+  };
+  points.cpu16 = [](const float* in, float* out) {
+    const glm::vec<2, criminowl::half> p = criminowl::hammersley<criminowl::half>(int(in[0]), int(in[1]));
     out[0] = p.x;
     out[1] = p.y;
   };

@@ -4,6 +4,7 @@
 // when vk is asked for, a note when the default backends leave it out.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -86,6 +87,39 @@ TEST_CASE("vk cli: a user's file runs on vk, with the same results as on gl", "[
   CHECK(vk.out == gl.out);
 }
 
+TEST_CASE("vk-f16 cli: check in float16_t next to cpu16, and a user's file in half", "[vk][cli]") {
+  Scratch dir;
+  const auto kept = run_cli(dir, "check safesmoothstep tonemapACES --backend vk-f16 --backend cpu16 --samples 5000");
+  INFO(kept.out << kept.err);
+  CHECK(kept.code == 0);
+  CHECK_THAT(kept.out, Contains("safesmoothstep  vk-f16 "));
+  CHECK_THAT(kept.out, Contains("tonemapACES     cpu16 "));
+  CHECK_THAT(kept.out, Contains("half: 1/255 abs, rel past 1 (4-8 half-ULP from 0.5 up)"));
+  // exposeEV's domain reaches 2^16 x 10^4: past half's range, which the failure names.
+  const auto range = run_cli(dir, "check exposeEV --backend vk-f16 --samples 5000");
+  INFO(range.out << range.err);
+  CHECK(range.code == 1);
+  CHECK_THAT(range.out, Contains("cpu64 past half's 65504"));
+
+  // A user's file is rewritten in float16_t too: its result is half's, not float's.
+  dir.write("falloff.glsl",
+            "float falloff(float d, float r) {\n"
+            "  float x = clamp(1.0 - (d * d) / (r * r), 0.0, 1.0);\n"
+            "  return x * x;\n"
+            "}\n");
+  dir.write("in.csv", "d,r\n0.1,0.3\n");
+  const auto half = run_cli(dir, "eval --source falloff.glsl --function falloff --backend vk-f16 --in in.csv");
+  const auto full = run_cli(dir, "eval --source falloff.glsl --function falloff --backend vk --in in.csv");
+  INFO(half.err << full.err);
+  REQUIRE(half.code == 0);
+  REQUIRE(full.code == 0);
+  const double h = std::stod(half.out.substr(half.out.find('\n') + 1));
+  const double f = std::stod(full.out.substr(full.out.find('\n') + 1));
+  CHECK(h != f);
+  // (1 - 1/9)^2 = 0.790: a handful of half roundings (2^-11 relative each) away.
+  CHECK(std::fabs(h - f) < 1.0 / 256.0);
+}
+
 TEST_CASE("vk cli: without a Vulkan driver, vk exits 2 naming it and the defaults leave it out", "[vk][cli]") {
   Scratch dir;
   const NoVulkanDriver none;
@@ -93,6 +127,9 @@ TEST_CASE("vk cli: without a Vulkan driver, vk exits 2 naming it and the default
   CHECK(asked.code == 2);
   CHECK_THAT(asked.err, Contains("criminowl: error: --backend vk: no Vulkan driver"));
   CHECK(asked.out.empty());
+  const auto half = run_cli(dir, "check safelength --backend vk-f16 --samples 100");
+  CHECK(half.code == 2);
+  CHECK_THAT(half.err, Contains("criminowl: error: --backend vk-f16: no Vulkan driver"));
 
   const auto defaults = run_cli(dir, "check safelength --samples 1000");
   INFO(defaults.err);

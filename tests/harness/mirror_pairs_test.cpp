@@ -193,8 +193,29 @@ std::vector<std::string> struct_members(const std::string& body) {
 }
 
 // The top-level definitions of a GLSL file or of a C++ header (whose namespaces are looked into).
+// Per line (0-based), whether it lies in a `#ifdef CRIMINOWL_HALF` branch (up to its #else or
+// #endif): the library's float16_t constants, which the mirror names k<Name>Half.
+std::vector<bool> half_branch_lines(const std::string& source) {
+  std::vector<bool> lines;
+  bool inside = false;
+  size_t start = 0;
+  while (start <= source.size()) {
+    const size_t end = std::min(source.find('\n', start), source.size());
+    const std::string line = trim(source.substr(start, end - start));
+    if (line.rfind("#ifdef CRIMINOWL_HALF", 0) == 0) {
+      inside = true;
+    } else if (inside && (line.rfind("#else", 0) == 0 || line.rfind("#endif", 0) == 0)) {
+      inside = false;
+    }
+    lines.push_back(inside);
+    start = end + 1;
+  }
+  return lines;
+}
+
 Parsed parse(const std::string& source, bool cpp) {
   const std::string code = code_only(source);
+  const std::vector<bool> half_lines = half_branch_lines(source);
   static const std::regex templ(R"(^template\s*<[^{};]*?>\s*)");
   static const std::regex strct(R"(^(?:struct|class)\s+(?:alignas\s*\([^)]*\)\s*)?([A-Za-z_]\w*)\s*(?::[^{]*)?$)");
   static const std::regex nspace(R"(^(?:inline\s+)?namespace(\s+[\w:]+)?$)");
@@ -260,9 +281,13 @@ Parsed parse(const std::string& source, bool cpp) {
       }
     } else if (c == ';' && level == 0) {
       std::smatch m;
-      if (std::regex_match(head, m, constant))
-        out.constants.push_back(
-            {m[1], trim(m[2]), line_of(code, head_start + code.substr(head_start).find_first_not_of(" \t\r\n"))});
+      if (std::regex_match(head, m, constant)) {
+        const size_t at = head_start + code.substr(head_start).find_first_not_of(" \t\r\n");
+        const int line = line_of(code, at);
+        // A GLSL constant of the float16_t branch is the C++'s k<Name>Half.
+        const bool half = !cpp && line <= int(half_lines.size()) && half_lines[size_t(line - 1)];
+        out.constants.push_back({std::string(m[1]) + (half ? "Half" : ""), trim(m[2]), line});
+      }
     }
     head_start = i + 1;
   }

@@ -45,7 +45,7 @@ TEST_CASE("shader: library includes resolve against glsl/", "[harness][shader]")
   // eye includes spte, which includes safesmoothstep and wrapperiod; constants comes in once.
   REQUIRE(src.files.front() == "root");
   CHECK(std::find(src.files.begin(), src.files.end(), "criminowl/pattern/spte.glsl") != src.files.end());
-  CHECK(count(src.text, "const float kFltMax") == 1);
+  CHECK(count(src.text, "#define FNC_CONSTANTS") == 1);
   CHECK(count(src.text, "#define FNC_EYE") == 1);
   CHECK(count(src.text, "#define FNC_SAFESMOOTHSTEP") == 1);
   CHECK(src.text.rfind("#version 450 core\n#line 2 0\n", 0) == 0);

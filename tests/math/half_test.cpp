@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "criminowl/half.hpp"
+#include "criminowl/color/tonemapACES.hpp"
 #include "criminowl/math/constants.hpp"
+#include "criminowl/math/safesmoothstep.hpp"
 #include "harness/core/engine.hpp"
 #include "harness/core/registry.hpp"
 
@@ -131,24 +133,36 @@ TEST_CASE("cpu16: every library function runs in half, display accuracy where ha
     CHECK(rows[0].backend == Backend::Cpu16);
     CHECK_THAT(rows[0].tolerance, Catch::Matchers::StartsWith("half: "));
   }
-  // Display accuracy kept: functions of inputs in [0, 1] whose slope keeps half's rounding of them
-  // (at most 2^-12 there) under 1/255: F_Schlick (slope at most 5 in cos theta), the ACES fit and
-  // the sRGB curve (at most 12.92, on its linear segment: 12.92 x 2^-12 = 0.0032).
-  for (const char* name : {"F_Schlick", "tonemapACES", "linearToSrgb"}) {
+  // Display accuracy kept: functions of inputs in [0, 1] whose slope keeps half's arithmetic (a
+  // rounding of 2^-12 relative per operation) under 1/255: F_Schlick (slope at most 5 in cos
+  // theta), the ACES fit, the sRGB curve, and, with half's own guards, safesmoothstep and
+  // smoothpulse (their ramps, and their steps at equal edges) and the Hammersley set (11 bits of
+  // the reversal: within 2^-11).
+  for (const char* name :
+       {"F_Schlick", "tonemapACES", "linearToSrgb", "safesmoothstep", "smoothpulse", "radicalInverse", "hammersley"}) {
     const auto rows = check({library_registry().find(name)}, options, nullptr);
     INFO(name << ": " << rows[0].stats.worst_reason << " at " << rows[0].worst_input);
     CHECK(rows[0].stats.pass);
   }
-  // The float guards do not survive half: safesmoothstep's FLT_MIN floor on the half width is 0 in
-  // half, so equal edges divide 0 by 0 (a half-safe variant needs a floor of half's own).
+  // The guards read half's own limits (float's are 0 and infinite in half, which would undo them).
   CHECK(float(half(criminowl::kFltMin)) == 0.0f);
-  InputSet equal;
-  equal.components = 3;
-  const double edges[3] = {-4, -4, -4};
-  equal.add(edges, SampleKind::Grid);
-  CHECK(std::isnan(evaluate(*library_registry().find("safesmoothstep"), Backend::Cpu16, equal, nullptr)[0]));
-  // gradientnoise at |p| in [512, 1024): half's spacing there is 0.5, so p moves by up to 0.25 of a
-  // lattice cell before any arithmetic, and the noise (a slope of order 1) by far more than 1/255.
+  CHECK(float(criminowl::fltMin<half>()) == 0x1p-14f);
+  CHECK(float(criminowl::fltMax<half>()) == 65504.0f);
+  CHECK(std::isinf(float(half(criminowl::kFltMax))));
+  CHECK(criminowl::fltMin<float>() == criminowl::kFltMin);
+  CHECK(criminowl::fltMin<double>() == double(criminowl::kFltMin));
+  // Equal edges: safesmoothstep is the step at edge0, in half as in float.
+  CHECK(float(criminowl::safesmoothstep(half(-4.0f), half(-4.0f), half(-4.0f))) == 1.0f);
+  CHECK(float(criminowl::safesmoothstep(half(-4.0f), half(-4.0f), half(-5.0f))) == 0.0f);
+  // exposeEV saturates at 65504 where 2^EV x passes half's range (float: finite up to 2^127).
+  const auto exposed = criminowl::exposeEV(glm::vec<3, half>(half(1e4f), half(-1e4f), half(0.0f)), half(16.0f));
+  CHECK(float(exposed.x) == 65504.0f);
+  CHECK(float(exposed.y) == -65504.0f);
+  CHECK(float(exposed.z) == 0.0f);
+  // gradientnoise at |p| in [512, 1024) from float inputs: half's spacing there is 0.5, so rounding
+  // p to half moves it by up to 0.25 of a lattice cell before any arithmetic, and the noise (a
+  // slope of order 1) by far more than 1/255. That is the input's rounding: at the half inputs
+  // themselves, the lattice is the float's (tests/harness/vk_half_test.cpp).
   const FunctionSpec& noise = *library_registry().find("gradientnoise");
   InputSet far;
   far.components = 3;
@@ -163,6 +177,11 @@ TEST_CASE("cpu16: every library function runs in half, display accuracy where ha
   double worst = 0;
   for (size_t i = 0; i < exact.size(); ++i) worst = std::max(worst, std::fabs(in_half[i] - exact[i]));
   CHECK(worst > 10.0 / 255.0);
+  const auto at_half = evaluate(noise, Backend::Cpu64, half_inputs(noise, far), nullptr);
+  double worst_at_half = 0;
+  for (size_t i = 0; i < exact.size(); ++i) worst_at_half = std::max(worst_at_half, std::fabs(in_half[i] - at_half[i]));
+  // Past 512 every half is a multiple of 0.5: f is 0 or 0.5, the fade exact, a few roundings left.
+  CHECK(worst_at_half < 1.0 / 64.0);
 }
 
 TEST_CASE("half: conversions to int and unsigned saturate, NaN to 0", "[half]") {

@@ -22,6 +22,23 @@ def test_safelength_on_gl_agrees_with_cpu64_within_its_tolerance(rng):
         assert ulp_distance(out, reference).max() <= SAFELENGTH_ULP, backend
 
 
+def test_the_half_backends_round_the_inputs_and_agree_with_each_other(rng):
+    p = rng.uniform(-4.0, 4.0, (20000, 2))
+    p16 = p.astype(np.float16).astype(np.float64)  # what the half backends receive
+    mirror = criminowl.eval("safelength", {"p": p}, backend="cpu16")
+    shader = criminowl.eval("safelength", {"p": p}, backend="vk-f16")
+    assert mirror.dtype == np.float32 and shader.dtype == np.float32
+    # Every result is a half.
+    assert np.array_equal(mirror, mirror.astype(np.float16).astype(np.float32))
+    assert np.array_equal(shader, shader.astype(np.float16).astype(np.float32))
+    exact = np.hypot(p16[:, 0], p16[:, 1])
+    # Half's display accuracy (1/255 relative: 4 to 8 half ULP) on the half inputs.
+    assert (np.abs(mirror - exact) / exact).max() < 1.0 / 255.0
+    assert (np.abs(shader - exact) / exact).max() < 1.0 / 255.0
+    # The mirror in half and the GLSL in float16_t: a few half ULP (2^-10 relative each) apart.
+    assert (np.abs(mirror - shader) / exact).max() <= 4.0 / 1024.0
+
+
 def test_cpu64_is_the_exact_result_at_the_float32_inputs(rng):
     p = rng.uniform(-4.0, 4.0, (1000, 2))
     p32 = p.astype(np.float32).astype(np.float64)  # what every backend receives
@@ -94,7 +111,7 @@ def test_bad_values_and_types():
 def test_unknown_function_and_backend_are_named():
     with pytest.raises(ValueError, match=r'unknown function "no_such_function"'):
         criminowl.eval("no_such_function", {"x": [1.0]})
-    with pytest.raises(ValueError, match=r'unknown backend "vulkan" \(expected one of cpu64, cpu32, gl, gl-frag, vk, cpu16\)'):
+    with pytest.raises(ValueError, match=r'unknown backend "vulkan" \(expected one of cpu64, cpu32, gl, gl-frag, vk, cpu16, vk-f16\)'):
         criminowl.eval("safelength", {"p": [[1.0, 2.0]]}, backend="vulkan")
     with pytest.raises(ValueError, match="signature= picks an overload in a GLSL source"):
         criminowl.eval("safelength", {"p": [[1.0, 2.0]]}, signature="float(vec2)")

@@ -24,7 +24,7 @@ def test_functions_lists_vector_results_and_each_name_once():
 
 
 def test_backends_and_renderer():
-    assert criminowl.backends() == ["cpu64", "cpu32", "gl", "gl-frag", "vk", "cpu16"]
+    assert criminowl.backends() == ["cpu64", "cpu32", "gl", "gl-frag", "vk", "cpu16", "vk-f16"]
     assert " | Vulkan 1." in criminowl.vulkan()
     # One line: "<renderer> | <version> | <platform>" (llvmpipe through EGL in CI).
     assert criminowl.renderer().count(" | ") == 2

@@ -31,6 +31,10 @@ guards:
     (FLT_MAX 2^64 overflows to inf), even with exp2's allowed error. Radiance beyond 2^63 cannot
     be told apart after tone mapping anyway: tonemapACES maps everything beyond 7.25 to 1.
     Negative x keeps its sign (tonemapACES maps it to 0).
+  - exposeEV, the product clamped to +-kFltMax: a no-op in float (|x| 2^64 <= 2^127), it is the
+    half guard. In float16_t (CRIMINOWL_HALF) the limits are half's: x up to 128 into the curve,
+    ev within +-15 (2^16 is infinite), and a product past 65504 saturates there instead of
+    becoming inf (0 inf = NaN is then impossible too); tonemapACES maps it to 1 either way.
 tolerance: tonemapACES 16 ULP per channel: no cancellation (every term is positive for x >= 0);
   the numerator carries the roundings of the constants 2.51 and 0.03 (u each, u = 2^-24, the
   float's half ULP) and of its three operations: 4u; the denominator those of 2.43, 0.59, 0.14
@@ -43,12 +47,23 @@ tolerance: tonemapACES 16 ULP per channel: no cancellation (every term is positi
 #ifndef FNC_TONEMAPACES
 #define FNC_TONEMAPACES
 
+#include "criminowl/math/constants.glsl"
+
+#ifdef CRIMINOWL_HALF
+// float16_t: 2.43 x^2 stays below 65504 up to x = 164; the curve is 1 beyond 7.25.
+const float kAcesMaxInput = 128.0;
+// 2^15 is half's largest power of two below 65504 (2^16 is infinite); the product's own overflow
+// is caught by exposeEV's final clamp.
+const float kExposureMaxEV = 15.0;
+const float kExposureMaxInput = kFltMax;
+#else
 // 2^62: the largest input of tonemapACES (see guards).
 const float kAcesMaxInput = 4611686018427387904.0;
 // Exposures beyond +-64 stops are clamped.
 const float kExposureMaxEV = 64.0;
 // 2^63: the largest |x| exposeEV scales, so that 2^63 2^64 stays finite.
 const float kExposureMaxInput = 9223372036854775808.0;
+#endif
 
 vec3 tonemapACES(vec3 x) {
   x = clamp(x, vec3(0.0), vec3(kAcesMaxInput));
@@ -60,7 +75,7 @@ vec3 tonemapACES(vec3 x) {
 vec3 exposeEV(vec3 x, float ev) {
   ev = clamp(ev, -kExposureMaxEV, kExposureMaxEV);
   x = clamp(x, vec3(-kExposureMaxInput), vec3(kExposureMaxInput));
-  return x * exp2(ev);
+  return clamp(x * exp2(ev), vec3(-kFltMax), vec3(kFltMax));
 }
 
 #endif

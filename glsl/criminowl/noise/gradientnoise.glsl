@@ -43,6 +43,9 @@ guards:
     integer in [0, 65536), hence representable) are all exact, and the uint conversion only sees
     [0, 65536) (converting an out-of-range float is undefined). The multiply by 2^-16 instead of a
     division by 65536: GLSL allows division 2.5 ULP, a multiply by a power of two is exact.
+  - In float16_t (CRIMINOWL_HALF, the vk-f16 backend; the mirror on criminowl::half), 65536 and
+    2^100 are infinite, so the wrap would compute inf * 0: p is clamped to +-2^15 and the cell
+    converts through int, which gives the same word modulo 2^16 (two's complement) as the wrap.
   - f = q - c is exact for q >= 0 and q <= -1/2 (Sterbenz); for q in (-1/2, 0) 1 + q rounds, by at
     most 2^-25, and to f = 1 for -2^-25 <= q < 0: the face of the next cell, where the noise takes
     the same value (continuous, no jump); i1 = (i0 + 1) & 65535 hashes that face as the next cell
@@ -60,11 +63,18 @@ tolerance: abs 2e-5 (tol::kGradientnoiseAbs): each float fade is off by at most 
 #include "criminowl/noise/pcg3d.glsl"
 
 // The lattice repeats every 65536 cells on each axis: cells are hashed modulo 2^16.
+const uint kNoiseCellMask = 65535u;
+#ifdef CRIMINOWL_HALF
+// float16_t: 65536 and 2^100 are infinite in half. p is clamped to +-2^15 instead (every half past
+// 2^11 is a lattice point anyway), and the cell, at most 2^15 in magnitude, converts through int
+// to its word: the same word modulo 2^16 as the float's wrap below.
+const float kNoiseMaxCoord = 32768.0;
+#else
 const float kNoisePeriod = 65536.0;
 const float kNoiseInversePeriod = 0.0000152587890625;  // 2^-16, exact
-const uint kNoiseCellMask = 65535u;
 // 2^100: clamps p (and inf) far beyond 2^24, where every float is a lattice point anyway.
 const float kNoiseMaxCoord = 1267650600228229401496703205376.0;
+#endif
 // 0.964 < 1 / 1.036354, the largest trilinear sum the 12 gradients can produce: |n| < 0.99905.
 const float kNoiseScale = 0.964;
 
@@ -84,8 +94,12 @@ float gradientnoise(vec3 p) {
   vec3 q = clamp(p, -kNoiseMaxCoord, kNoiseMaxCoord);
   vec3 c = floor(q);
   vec3 f = q - c;
+#ifdef CRIMINOWL_HALF
+  uvec3 i0 = uvec3(ivec3(c)) & kNoiseCellMask;
+#else
   vec3 cw = c - kNoisePeriod * floor(c * kNoiseInversePeriod);
   uvec3 i0 = uvec3(cw);
+#endif
   uvec3 i1 = (i0 + 1u) & kNoiseCellMask;
   vec3 g = f - 1.0;
   float n000 = gradientnoiseGrad(pcg3d(uvec3(i0.x, i0.y, i0.z)).x, f.x, f.y, f.z);

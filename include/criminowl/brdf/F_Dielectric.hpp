@@ -20,7 +20,7 @@ T F_Dielectric(T VoH, T eta) {
   eta = glm::clamp(eta, T(kDielectricMinEta), T(kDielectricMaxEta));
   const T e = (eta - T(1)) * (eta + T(1));
   const T g2 = e + c * c;
-  if (!(g2 >= T(kFltMin))) return T(1);
+  if (!(g2 >= fltMin<T>())) return T(1);
   const T g = std::sqrt(g2);
   const T s = g + c;
   const T m = e / s;

@@ -14,7 +14,7 @@ template <class T>
 T G_SchlickGGX(T NoX, T k) {
   NoX = glm::clamp(NoX, T(0), T(1));
   k = glm::clamp(k, T(0), T(1));
-  return glm::min(NoX / glm::max(NoX * (T(1) - k) + k, T(kFltMin)), T(1));
+  return glm::min(NoX / glm::max(NoX * (T(1) - k) + k, fltMin<T>()), T(1));
 }
 
 template <class T>

@@ -37,7 +37,7 @@ glm::vec<3, T> cookTorrance(glm::vec<3, T> n, glm::vec<3, T> v, glm::vec<3, T> l
   const T G = G_Smith(NoV, NoL, k_SchlickGGXDirect(r));
   const V3 F = F_Schlick(F0, VoH);
   const V3 kd = (T(1) - F) * (T(1) - m);
-  const V3 specular = F * (D * G / glm::max(T(4) * NoV * NoL, T(kFltMin)));
+  const V3 specular = F * (D * G / glm::max(T(4) * NoV * NoL, fltMin<T>()));
   return (kd * a / T(kPi) + specular) * NoL;
 }
 

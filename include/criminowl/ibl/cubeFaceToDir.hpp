@@ -51,7 +51,7 @@ glm::vec<3, T> dirToCubeFace(glm::vec<3, T> dir) {
     tc = -dir.y;
     ma = a.z;
   }
-  const T m = glm::max(ma, T(kFltMin));
+  const T m = glm::max(ma, fltMin<T>());
   const glm::vec<2, T> st = glm::clamp((glm::vec<2, T>(sc, tc) / m + T(1)) * T(0.5), T(0), T(1));
   return glm::vec<3, T>(face, st.x, st.y);
 }

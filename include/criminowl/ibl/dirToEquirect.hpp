@@ -16,7 +16,7 @@ glm::vec<2, T> dirToEquirect(glm::vec<3, T> dir) {
   glm::vec<3, T> d = safenormalize(dir);
   if (d == glm::vec<3, T>(0)) d = glm::vec<3, T>(0, 0, 1);  // no direction: +Z (see guards)
   const T rxz = glm::length(glm::vec<2, T>(d.x, d.z));
-  const T phi = (glm::abs(d.x) >= T(kFltMin) || glm::abs(d.z) >= T(kFltMin)) ? glm::atan(d.x, -d.z) : T(0);
+  const T phi = (glm::abs(d.x) >= fltMin<T>() || glm::abs(d.z) >= fltMin<T>()) ? glm::atan(d.x, -d.z) : T(0);
   const T theta = glm::atan(rxz, d.y);
   return glm::clamp(glm::vec<2, T>(T(0.5) + phi / T(kTwoPi), theta / T(kPi)), T(0), T(1));
 }

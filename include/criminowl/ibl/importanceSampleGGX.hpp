@@ -20,7 +20,7 @@ glm::vec<3, T> importanceSampleGGX(glm::vec<2, T> Xi, T roughness) {
   const T a = glm::max(r * r, T(kGGXMinAlpha));
   const T a2 = a * a;
   const T d = (T(1) - xi.y) + a2 * xi.y;
-  if (!(d >= T(kFltMin))) return glm::vec<3, T>(T(0), T(0), T(1));
+  if (!(d >= fltMin<T>())) return glm::vec<3, T>(T(0), T(0), T(1));
   const T cosTheta = glm::sqrt((T(1) - xi.y) / d);
   const T sinTheta = glm::sqrt(a2 * xi.y / d);
   const T phi = T(kTwoPi) * xi.x;
@@ -30,8 +30,8 @@ glm::vec<3, T> importanceSampleGGX(glm::vec<2, T> Xi, T roughness) {
 template <class T>
 T pdfGGX(T NoH, T VoH, T roughness) {
   const T nh = glm::clamp(NoH, T(0), T(1));
-  const T vh = glm::max(VoH, T(kFltMin));
-  return glm::min(D_GGX_Perceptual(nh, roughness) * (nh / (T(4) * vh)), T(kFltMax));
+  const T vh = glm::max(VoH, fltMin<T>());
+  return glm::min(D_GGX_Perceptual(nh, roughness) * (nh / (T(4) * vh)), fltMax<T>());
 }
 
 template <class T>

@@ -34,7 +34,7 @@ glm::vec<2, T> integrateBRDF(T NoV, T roughness, int samples) {
     if (NoL > T(0)) {
       const T NoH = glm::clamp(H.z, T(0), T(1));
       const T VoH = glm::clamp(VoH0, T(0), T(1));
-      const T Gvis = G_SchlickGGX(NoL, k) * gv * VoH / glm::max(NoH * nv, T(kFltMin));
+      const T Gvis = G_SchlickGGX(NoL, k) * gv * VoH / glm::max(NoH * nv, fltMin<T>());
       const T x = T(1) - VoH;
       const T x2 = x * x;
       const T Fc = x2 * x2 * x;

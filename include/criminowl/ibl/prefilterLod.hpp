@@ -13,7 +13,7 @@ template <class T>
 T prefilterLod(T pdf, T faceSize, T samples) {
   const T n = glm::max(samples, T(1));
   const T w = glm::clamp(faceSize, T(1), T(65536));
-  const T np = glm::clamp(n * glm::max(pdf, T(0)), T(kFltMin), T(kFltMax));
+  const T np = glm::clamp(n * glm::max(pdf, T(0)), fltMin<T>(), fltMax<T>());
   const T texels = w * w * (T(6) / (T(4) * T(kPi)));
   return glm::max(T(0.5) * (glm::log2(texels) - glm::log2(np)) + T(1), T(0));
 }

@@ -11,7 +11,7 @@ namespace criminowl {
 
 template <class T>
 T safelength(glm::vec<2, T> p) {
-  return glm::length(glm::clamp(p, glm::vec<2, T>(-T(kPatternMaxCoord)), glm::vec<2, T>(T(kPatternMaxCoord))));
+  return glm::length(glm::clamp(p, glm::vec<2, T>(-patternMaxCoord<T>()), glm::vec<2, T>(patternMaxCoord<T>())));
 }
 
 }  // namespace criminowl

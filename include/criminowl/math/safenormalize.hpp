@@ -12,7 +12,7 @@ namespace criminowl {
 template <class T>
 glm::vec<3, T> safenormalize(glm::vec<3, T> v) {
   const T m = glm::max(glm::max(glm::abs(v.x), glm::abs(v.y)), glm::abs(v.z));
-  if (!(m >= T(kFltMin))) return glm::vec<3, T>(0);
+  if (!(m >= fltMin<T>())) return glm::vec<3, T>(0);
   return glm::clamp(glm::normalize(v / m), T(-1), T(1));
 }
 

@@ -12,7 +12,7 @@ namespace criminowl {
 template <class T>
 T safesmoothstep(T edge0, T edge1, T x) {
   T halfWidth = T(0.5) * edge1 - T(0.5) * edge0;
-  if (!(halfWidth >= T(kFltMin))) return glm::step(edge0, x);
+  if (!(halfWidth >= fltMin<T>())) return glm::step(edge0, x);
   T t = glm::clamp((T(0.5) * x - T(0.5) * edge0) / halfWidth, T(0), T(1));
   return t * t * (T(3) - T(2) * t);
 }

@@ -11,7 +11,7 @@ namespace criminowl {
 
 template <class T>
 T wrapperiod(T x, T period) {
-  if (!(period >= T(kFltMin))) return x;
+  if (!(period >= fltMin<T>())) return x;
   return glm::clamp(x - period * glm::floor(x / period), T(0), period);
 }
 

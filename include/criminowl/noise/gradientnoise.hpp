@@ -24,6 +24,7 @@
 #include "criminowl/scalar.hpp"
 #include <type_traits>
 
+#include "criminowl/math/constants.hpp"
 #include "criminowl/noise/pcg3d.hpp"
 
 namespace criminowl {
@@ -34,6 +35,8 @@ constexpr float kNoiseInversePeriod = 0.0000152587890625f;  // 2^-16, exact
 constexpr uint32_t kNoiseCellMask = 65535u;
 // 2^100: clamps p (and inf) far beyond 2^24, where every float is a lattice point anyway.
 constexpr float kNoiseMaxCoord = 1267650600228229401496703205376.0f;
+// Half (the GLSL's CRIMINOWL_HALF branch): 2^15, and the cell converts through int (see the GLSL).
+constexpr float kNoiseMaxCoordHalf = 32768.0f;
 // 0.964 < 1 / 1.036354, the largest trilinear sum the 12 gradients can produce: |n| < 0.99905.
 constexpr float kNoiseScale = 0.964f;
 
@@ -134,13 +137,19 @@ struct GradientnoiseAxis {
 // glm::clamp(p, lo, hi) is min(max(p, lo), hi).
 template <class Ops, class T>
 CRIMINOWL_FORCE_INLINE GradientnoiseAxis<T> gradientnoiseAxis(T p) {
-  T q = Ops::min(Ops::max(p, -T(kNoiseMaxCoord)), T(kNoiseMaxCoord));
+  const T maxCoord = T(kIsHalf<T> ? kNoiseMaxCoordHalf : kNoiseMaxCoord);
+  T q = Ops::min(Ops::max(p, -maxCoord), maxCoord);
   T c = Ops::floor(q);
   GradientnoiseAxis<T> a;
   a.f = q - c;
-  T cw = c - T(kNoisePeriod) * Ops::floor(c * T(kNoiseInversePeriod));
-  // cw is an integer in [0, 65536): through int32_t it converts to the same word, and vectorises.
-  uint32_t i0 = uint32_t(int32_t(cw));
+  uint32_t i0;
+  if constexpr (kIsHalf<T>) {
+    i0 = uint32_t(int32_t(c)) & kNoiseCellMask;  // |c| <= 2^15
+  } else {
+    T cw = c - T(kNoisePeriod) * Ops::floor(c * T(kNoiseInversePeriod));
+    // cw is an integer in [0, 65536): through int32_t it converts to the same word, and vectorises.
+    i0 = uint32_t(int32_t(cw));
+  }
   uint32_t i1 = (i0 + 1u) & kNoiseCellMask;
   a.g = a.f - T(1);
   a.s = a.f * a.f * a.f * (a.f * (a.f * T(6) - T(15)) + T(10));

@@ -13,7 +13,7 @@ namespace criminowl {
 
 template <class T>
 T slicednoise(glm::vec<3, T> p, T octaves, T cap, T fuzz) {
-  return safesmoothstep(glm::max(cap - glm::max(fuzz, T(0)), -T(kFltMax)), cap, fbm(p, octaves, T(2), T(0.5)));
+  return safesmoothstep(glm::max(cap - glm::max(fuzz, T(0)), -fltMax<T>()), cap, fbm(p, octaves, T(2), T(0.5)));
 }
 
 }  // namespace criminowl

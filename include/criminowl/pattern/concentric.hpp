@@ -14,7 +14,7 @@ namespace criminowl {
 template <class T>
 T concentric(glm::vec<2, T> p, T fuzz, T gap, T thickness) {
   T width = glm::max(thickness, T(0));
-  T pitch = glm::min(glm::max(gap, T(0)) + width, T(kFltMax));
+  T pitch = glm::min(glm::max(gap, T(0)) + width, fltMax<T>());
   return spte(-T(0.5) * width, T(0.5) * width, fuzz, pitch, safelength(p));
 }
 

@@ -165,8 +165,8 @@ constexpr WoodParams woodDefaults() {
 
 template <class T>
 glm::vec<3, T> woodScale(glm::vec<3, T> p, T frequency, T yScale) {
-  glm::vec<3, T> q = glm::clamp(p * frequency, -T(kFltMax), T(kFltMax));
-  q.y = glm::clamp(q.y * yScale, -T(kFltMax), T(kFltMax));
+  glm::vec<3, T> q = glm::clamp(p * frequency, -fltMax<T>(), fltMax<T>());
+  q.y = glm::clamp(q.y * yScale, -fltMax<T>(), fltMax<T>());
   return q;
 }
 

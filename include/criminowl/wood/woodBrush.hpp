@@ -17,7 +17,7 @@ namespace criminowl {
 template <class T>
 T woodBrush(glm::vec<3, T> p, const WoodParams& w, T lightness) {
   glm::vec<3, T> q = woodScale(p, T(w.brushFrequency), T(w.brushStretch));
-  q.x = glm::clamp(q.x + T(w.brushWarp) * gradientnoise(q), -T(kFltMax), T(kFltMax));
+  q.x = glm::clamp(q.x + T(w.brushWarp) * gradientnoise(q), -fltMax<T>(), fltMax<T>());
   T marks = turbulence(q, T(w.brushOctaves), T(2), T(0.5));
   return glm::clamp(T(w.brushStrength) * glm::clamp(lightness, T(0), T(1)) * marks, T(0), T(1));
 }
