@@ -96,8 +96,8 @@ std::vector<Table> datasheet_section(Context& context) {
       std::to_string(half_samples(samples)) +
       " random samples (the mirror in criminowl::half, the GLSL in float16_t), at the inputs rounded to half, "
       "against cpu64 at those inputs, judged against 1/255 (absolute, or relative past 1); half_over is the share "
-      "of checked values over it on either, half_verdict `keeps` when both pass, else `range` where cpu64 passes "
-      "half's 65504 or a result is infinite, `precision` otherwise.";
+      "of checked values over it on either, half_verdict `keeps` when both pass, else `range` where the worst "
+      "failure is a NaN, an Inf or a cpu64 value past half's 65504, `precision` otherwise.";
   t.columns = {"function", "topic",         "samples",       "ns_per_eval",   "ns_min",     "ns_max",
                "gross_ns", "overhead_ns",   "noise_ns",      "resolved",      "clock",      "max_ulp",
                "mean_ulp", "max_abs",       "tolerance",     "pass",          "vk_max_ulp", "vk_max_abs",
@@ -176,7 +176,10 @@ std::vector<Table> datasheet_section(Context& context) {
     size_t half_over = 0, half_values = 0;
     for (const h::CheckRow& r : half_rows) {
       half_pass = half_pass && r.stats.pass;
-      half_range = half_range || r.stats.past_half_range > 0 || r.stats.inf > 0;
+      // The worst failure names the kind (scripts/gen_precision_table.py reads check_half.txt so).
+      const std::string& why = r.stats.worst_reason;
+      half_range = half_range ||
+                   (!r.stats.pass && (why == "NaN" || why == "Inf" || why.find("past half's") != std::string::npos));
       half_over = std::max(half_over, r.stats.over_tolerance);
       half_values = r.stats.checked * size_t(spec->output_components());
     }

@@ -45,6 +45,9 @@ if(CRIMINOWL_BUILD_HARNESS AND CRIMINOWL_BUILD_CLI)
   add_test(NAME "docs: the README's table of parsers matches the limits and the CLI"
     COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/gen_parser_table.py $<TARGET_FILE:criminowl> --check)
   set_tests_properties("docs: the README's table of parsers matches the limits and the CLI" PROPERTIES LABELS gpu)
+  # The README's summary of the two compiler paths and of half precision: the recorded checks.
+  add_test(NAME "docs: the README's precision summary matches bench/results"
+    COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/gen_precision_table.py --check)
   foreach(test_source ${CRIMINOWL_TEST_SOURCES})
     get_filename_component(test_name ${test_source} NAME_WE)
     get_filename_component(test_dir ${test_source} DIRECTORY)

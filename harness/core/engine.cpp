@@ -12,7 +12,9 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <exception>
 #include <sstream>
+#include <thread>
 
 namespace criminowl::harness {
 
@@ -268,6 +270,36 @@ InputSet inputs_from_columns(const FunctionSpec& spec, const std::vector<Column>
   return set;
 }
 
+namespace {
+// Runs body(first, last) over [0, n) in contiguous chunks on every hardware thread (one chunk per
+// thread, at least kSamplesPerThread samples each): the CPU backends, whose samples are independent
+// and whose mirrors are pure functions, so the result does not depend on the thread count.
+constexpr size_t kSamplesPerThread = 16384;
+template <class Body>
+void parallel_chunks(size_t n, Body body) {
+  const size_t hardware = std::max(1u, std::thread::hardware_concurrency());
+  const size_t threads = std::min(hardware, std::max<size_t>(1, n / kSamplesPerThread));
+  if (threads <= 1) {
+    body(size_t(0), n);
+    return;
+  }
+  std::vector<std::thread> pool;
+  std::vector<std::exception_ptr> errors(threads);
+  const size_t chunk = (n + threads - 1) / threads;
+  for (size_t t = 0; t < threads; ++t)
+    pool.emplace_back([&, t] {
+      try {
+        body(std::min(n, t * chunk), std::min(n, (t + 1) * chunk));
+      } catch (...) {
+        errors[t] = std::current_exception();
+      }
+    });
+  for (auto& thread : pool) thread.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+}  // namespace
+
 std::vector<double> evaluate(const FunctionSpec& spec, Backend backend, const InputSet& inputs, GpuRunner* gpu) {
   const int in_n = spec.input_components(), out_n = spec.output_components();
   if (!backend_is_gpu(backend) && !spec.has_mirror())
@@ -281,7 +313,9 @@ std::vector<double> evaluate(const FunctionSpec& spec, Backend backend, const In
   std::vector<double> out(inputs.size() * size_t(out_n));
   switch (backend) {
     case Backend::Cpu64:
-      for (size_t i = 0; i < inputs.size(); ++i) spec.cpu64(inputs.sample(i), out.data() + i * size_t(out_n));
+      parallel_chunks(inputs.size(), [&](size_t first, size_t last) {
+        for (size_t i = first; i < last; ++i) spec.cpu64(inputs.sample(i), out.data() + i * size_t(out_n));
+      });
       return out;
     case Backend::Cpu32:
     case Backend::Cpu16: {
@@ -290,13 +324,15 @@ std::vector<double> evaluate(const FunctionSpec& spec, Backend backend, const In
       if (half && !spec.cpu16)
         throw std::invalid_argument(spec.name + " has no half instantiation of its mirror (cpu16)");
       const Cpu32Fn& mirror = half ? spec.cpu16 : spec.cpu32;
-      std::vector<float> in(static_cast<size_t>(in_n)), res(static_cast<size_t>(out_n));
-      for (size_t i = 0; i < inputs.size(); ++i) {
-        const double* v = inputs.sample(i);
-        for (int k = 0; k < in_n; ++k) in[size_t(k)] = float(v[k]);
-        mirror(in.data(), res.data());
-        for (int c = 0; c < out_n; ++c) out[i * size_t(out_n) + size_t(c)] = res[size_t(c)];
-      }
+      parallel_chunks(inputs.size(), [&](size_t first, size_t last) {
+        std::vector<float> in(static_cast<size_t>(in_n)), res(static_cast<size_t>(out_n));
+        for (size_t i = first; i < last; ++i) {
+          const double* v = inputs.sample(i);
+          for (int k = 0; k < in_n; ++k) in[size_t(k)] = float(v[k]);
+          mirror(in.data(), res.data());
+          for (int c = 0; c < out_n; ++c) out[i * size_t(out_n) + size_t(c)] = res[size_t(c)];
+        }
+      });
       return out;
     }
     case Backend::Gl:

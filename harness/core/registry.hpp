@@ -318,7 +318,10 @@ struct signature<R(A...)> {
 }  // namespace detail
 
 // Registers a function whose GLSL signature is Sig (for example float(glm::vec2, float)). `mirror`
-// is called with the float and the double rebinding of the arguments (a generic lambda).
+// is called with the float, the double and the criminowl::half rebinding of the arguments (a
+// generic lambda; one that names its type, as an int-argument function must, needs cpu16 set
+// apart, see library_ibl.cpp). It must be a pure function: the CPU backends call it from every
+// hardware thread at once.
 template <class Sig, class F>
 FunctionSpec define(std::string name, std::string glsl_include, std::vector<std::string> arg_names, F mirror) {
   FunctionSpec spec;

@@ -10,6 +10,7 @@
 #include "harness/core/codegen.hpp"
 #include "harness/core/engine.hpp"
 #include "harness/core/float_round.hpp"
+#include "harness/core/registry.hpp"
 
 using namespace criminowl::harness;
 
@@ -212,4 +213,33 @@ TEST_CASE("registry: an old spelling resolves to its function and is not listed 
   mine.add(identity_spec());
   CHECK_THROWS_WITH(mine.add_alias("old", "missing"), Catch::Contains("names no registered function"));
   CHECK_THROWS_WITH(mine.add_alias("identity", "identity"), Catch::Contains("already a registered name"));
+}
+
+TEST_CASE("engine: the CPU backends, run on every thread, give each sample's own result in order",
+          "[harness][engine]") {
+  // woodDefault (a long mirror, so the chunks overlap in time) on enough samples for several
+  // chunks; each result equals the mirror called on that sample alone, in this thread.
+  const FunctionSpec& spec = *library_registry().find("woodDefault");
+  InputOptions options;
+  options.random = 100000;
+  options.grid = 0;
+  options.extremes = false;
+  const InputSet inputs = make_inputs(spec, options);
+  const std::vector<double> out64 = evaluate(spec, Backend::Cpu64, inputs, nullptr);
+  const std::vector<double> out32 = evaluate(spec, Backend::Cpu32, inputs, nullptr);
+  const size_t out_n = size_t(spec.output_components());
+  REQUIRE(spec.input_components() == 3);
+  REQUIRE(out64.size() == inputs.size() * out_n);
+  size_t mismatches = 0;
+  std::vector<double> one64(out_n);
+  std::vector<float> one32(out_n);
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    spec.cpu64(inputs.sample(i), one64.data());
+    float in[3];
+    for (int k = 0; k < 3; ++k) in[k] = float(inputs.sample(i)[k]);
+    spec.cpu32(in, one32.data());
+    for (size_t c = 0; c < out_n; ++c)
+      mismatches += !(one64[c] == out64[i * out_n + c]) + !(double(one32[c]) == out32[i * out_n + c]);
+  }
+  CHECK(mismatches == 0);
 }

@@ -26,6 +26,8 @@ guards:
     with i (the tolerance's bound relies on it) and the frequency stays below 16^11 = 1.8e13.
   - p * frequency may overflow to +-inf for huge p: gradientnoise clamps it to +-2^100 first
     thing (inf plus a finite offset stays inf; no inf - inf, and no 0 * inf since frequency >= 1).
+  - the frequency is kept at most kFltMax: a no-op in float (16^11 = 1.8e13), it is the half guard,
+    where 16^4 is already infinite and p = 0 would give 0 * inf = NaN.
 tolerance: abs 1.3e-3 (tol::kFbmAbs) on the checked domain (|p| <= 64, octaves [0, 12], lacunarity
   [1, 4], gain [0, 1], with the finest octave's coordinates |p| lacunarity^(ceil(octaves) - 1) <=
   256 cells): float rounds octave i's coordinate p * frequency + offset (frequency after i - 1
@@ -39,6 +41,7 @@ tolerance: abs 1.3e-3 (tol::kFbmAbs) on the checked domain (|p| <= 64, octaves [
 #ifndef FNC_FBM
 #define FNC_FBM
 
+#include "criminowl/math/constants.glsl"
 #include "criminowl/noise/gradientnoise.glsl"
 
 const int kNoiseMaxOctaves = 12;
@@ -60,7 +63,7 @@ float fbm(vec3 p, float octaves, float lacunarity, float gain) {
     sum += w * gradientnoise(p * frequency + float(i) * kNoiseOctaveOffset);
     weights += w;
     amplitude *= g;
-    frequency *= l;
+    frequency = min(frequency * l, kFltMax);
   }
   return sum / max(weights, 1.0);
 }

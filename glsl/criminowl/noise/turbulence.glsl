@@ -26,6 +26,7 @@ guards:
     with i (the tolerance's bound relies on it) and the frequency stays below 16^11 = 1.8e13.
   - p * frequency may overflow to +-inf for huge p: gradientnoise clamps it to +-2^100 first
     thing (inf plus a finite offset stays inf; no inf - inf, and no 0 * inf since frequency >= 1).
+  - the frequency is kept at most kFltMax, as in fbm: the half guard (a no-op in float).
 tolerance: abs 1.3e-3 (tol::kTurbulenceAbs) on the checked domain (|p| <= 64, octaves [0, 12],
   lacunarity [1, 4], gain [0, 1], with the finest octave's coordinates |p| lacunarity^(ceil(octaves) - 1) <=
   256 cells): float rounds octave i's coordinate p * frequency + offset (frequency after i - 1
@@ -57,7 +58,7 @@ float turbulence(vec3 p, float octaves, float lacunarity, float gain) {
     sum += w * abs(gradientnoise(p * frequency + float(i) * kNoiseOctaveOffset));
     weights += w;
     amplitude *= g;
-    frequency *= l;
+    frequency = min(frequency * l, kFltMax);
   }
   return sum / max(weights, 1.0);
 }

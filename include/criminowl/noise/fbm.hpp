@@ -5,6 +5,7 @@
 
 #include "criminowl/scalar.hpp"
 
+#include "criminowl/math/constants.hpp"
 #include "criminowl/noise/gradientnoise.hpp"
 
 namespace criminowl {
@@ -36,7 +37,7 @@ T fbm(glm::vec<3, T> p, T octaves, T lacunarity, T gain) {
     sum += w * gradientnoise(p * frequency + T(i) * noiseOctaveOffset<T>());
     weights += w;
     amplitude *= g;
-    frequency *= l;
+    frequency = glm::min(frequency * l, fltMax<T>());
   }
   return sum / glm::max(weights, T(1));
 }

@@ -25,7 +25,7 @@ T turbulence(glm::vec<3, T> p, T octaves, T lacunarity, T gain) {
     sum += w * glm::abs(gradientnoise(p * frequency + T(i) * noiseOctaveOffset<T>()));
     weights += w;
     amplitude *= g;
-    frequency *= l;
+    frequency = glm::min(frequency * l, fltMax<T>());
   }
   return sum / glm::max(weights, T(1));
 }
