@@ -67,7 +67,7 @@ def parsers(k):
         ("Parameter JSON (`--params`)", "harness/owl/render_params", "params",
          f"{size(k['kJsonBytes'])}, nested {k['kJsonDepth']} deep",
          ["render", "--params", "bad.json", "--out", "owl.png"], {"bad.json": deep}),
-        ("GLSL (`--source` and its includes)", "harness/core/glsl_signature, spirv (glslang, spirv-tools)", "glsl",
+        ("GLSL (`--source` and its includes)", "harness/core/glsl_signature, spirv (glslang, spirv-tools), half_glsl", "glsl",
          f"files of {size(k['kGlslFileBytes'])}, {size(k['kGlslExpandedBytes'])} after `#include`",
          ["eval", "--source", "bad.glsl", "--function", "f", "--in", "bad.csv"],
          {"bad.glsl": "float f(vec3 p) {\n  return p.x +;\n}\n", "bad.csv": "p.x,p.y,p.z\n1,2,3\n"}),

@@ -29,7 +29,7 @@ if(CRIMINOWL_BUILD_HARNESS AND CRIMINOWL_BUILD_CLI)
     # (the C++ mirror under UBSan); its GPU cases compare JIT-compiled GLSL, which no sanitizer
     # sees, through the engine path these already cover, at 19 minutes of the two cores (render_test
     # alone up to 3.5: docs/sanitizers.md).
-    set(CRIMINOWL_SANITIZED_GPU_FILES vk_context_test vk_cli_test eval_test source_cli_test bake_cli_test render_cli_test signal_cli_test
+    set(CRIMINOWL_SANITIZED_GPU_FILES vk_context_test vk_half_test vk_cli_test eval_test source_cli_test bake_cli_test render_cli_test signal_cli_test
       ibl_command_test pipeline_test context_test shader_test user_function_test precision_test bake_test ao_test
       gbuffer_test tess_pipeline_test demo_test gradientnoise_test)
     # Left out there: the count of 4 million tessellated primitives. Mesa's tessellator grows its

@@ -35,7 +35,7 @@ set(src ${PROJECT_SOURCE_DIR}/harness)
 file(GLOB CRIMINOWL_FUZZ_IO_SOURCES CONFIGURE_DEPENDS ${src}/io/*.cpp)
 add_library(criminowl_fuzz_harness STATIC ${CRIMINOWL_FUZZ_IO_SOURCES}
   ${src}/owl/render_params.cpp ${src}/gpu/environment.cpp
-  ${src}/core/glsl_signature.cpp ${src}/core/shader.cpp ${src}/core/spirv.cpp
+  ${src}/core/glsl_signature.cpp ${src}/core/shader.cpp ${src}/core/spirv.cpp ${src}/core/half_glsl.cpp
   ${src}/cli/cli_app.cpp)
 target_include_directories(criminowl_fuzz_harness PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(criminowl_fuzz_harness

@@ -4,7 +4,9 @@
 // functions' signatures read by glslang (read_glsl_functions, harness/core/glsl_signature.hpp) and
 // one picked by name and signature (select_glsl_function); then, as `--backend vk` does, the file
 // compiled for Vulkan with a main() that calls the function, to SPIR-V and through spirv-tools'
-// validator (compile_compute_spirv, harness/core/spirv.hpp).
+// validator (compile_compute_spirv, harness/core/spirv.hpp); and, as `--backend vk-f16` does, the
+// same program rewritten in float16_t (to_float16_glsl, harness/core/half_glsl.hpp), which must
+// keep every line break, compiled again.
 //
 // Input: the function's name on the first line, the signature on the second (often empty), then
 // the GLSL file, written to a scratch file user.glsl; its #includes find criminowl's GLSL library.
@@ -12,12 +14,14 @@
 // (": "), not a bare "stoi".
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "harness/core/glsl_signature.hpp"
+#include "harness/core/half_glsl.hpp"
 #include "harness/core/shader.hpp"
 #include "harness/core/spirv.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
@@ -50,6 +54,19 @@ inline int fuzz_glsl(const uint8_t* data, size_t size) {
         "#version 450 core\n#include \"" + file.string() + "\"\n" + call, "<vulkan call of " + name + ">");
     const std::vector<uint32_t> spirv = harness::compile_compute_spirv(vulkan, name);
     require(!spirv.empty() && spirv[0] == 0x07230203u, "compile_compute_spirv: no SPIR-V magic number");
+    harness::ShaderSource half = library.expand(
+        "#version 450 core\n"
+        "#extension GL_EXT_shader_explicit_arithmetic_types_float16 : require\n"
+        "#define CRIMINOWL_HALF 1\n#include \"" +
+            file.string() + "\"\n" + call,
+        "<vulkan float16_t call of " + name + ">");
+    const std::string rewritten = harness::to_float16_glsl(half.text);
+    require(
+        std::count(rewritten.begin(), rewritten.end(), '\n') == std::count(half.text.begin(), half.text.end(), '\n'),
+        "to_float16_glsl changed the number of lines");
+    half.text = rewritten;
+    const std::vector<uint32_t> half_spirv = harness::compile_compute_spirv(half, name + " in float16_t");
+    require(!half_spirv.empty() && half_spirv[0] == 0x07230203u, "compile_compute_spirv (float16_t): no magic number");
   } catch (const harness::ShaderError& e) {
     require_names(e.what(), ": ");
   } catch (const std::invalid_argument& e) {
