@@ -600,7 +600,17 @@ std::vector<CheckRow> check(const std::vector<const FunctionSpec*>& functions, c
       const bool half = backend_is_half(backend);
       if (half && !at_half) {
         at_half = half_inputs(*spec, inputs);
-        half_reference = evaluate(*spec, Backend::Cpu64, *at_half, nullptr);
+        // cpu64 at the half inputs; where a float input is past half's range (infinite in half: a
+        // float extreme), at the float input, since the mirrors are defined for finite inputs.
+        // Those samples are reported, not judged (compare_with, Judgement::half).
+        InputSet finite = *at_half;
+        const size_t n = size_t(inputs.components);
+        for (size_t i = 0; i < finite.size(); ++i) {
+          double* v = finite.values.data() + i * n;
+          if (!std::all_of(v, v + n, [](double x) { return std::isfinite(x); }))
+            std::copy(inputs.sample(i), inputs.sample(i) + n, v);
+        }
+        half_reference = evaluate(*spec, Backend::Cpu64, finite, nullptr);
       }
       const InputSet& in = half ? *at_half : inputs;
       if (gpu) gpu->prepare(*spec, backend);  // compile outside the timed region

@@ -132,7 +132,7 @@ struct GpuRunner::Impl {
     ShaderSource src = search.expand(compute_wrapper(spec, half ? ComputeTarget::VulkanFloat16 : ComputeTarget::Vulkan),
                                      "<vulkan compute wrapper of " + spec.name + ">");
     if (half) {  // the library, and a user's file, in float16_t; the wrapper's own code as written
-      const size_t wrapper = src.text.find(kHalfWrapperMarker);
+      const size_t wrapper = src.text.rfind(kHalfWrapperMarker);  // the wrapper's, after every include
       if (wrapper == std::string::npos) throw std::logic_error(what + ": the wrapper lost its marker line");
       src.text = to_float16_glsl(src.text.substr(0, wrapper)) + src.text.substr(wrapper);
     }
