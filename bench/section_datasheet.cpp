@@ -184,7 +184,6 @@ std::vector<Table> datasheet_section(Context& context) {
       half_values = r.stats.checked * size_t(spec->output_components());
     }
     const std::string half_verdict = half_pass ? "keeps" : half_range ? "range" : "precision";
-    context.figures["half_pass:" + spec->name] = half_pass ? 1 : 0;
 
     const double net = (gross.median - overhead.median) * per;
     // What the subtraction can resolve: the spread of the overhead's own repetitions.
