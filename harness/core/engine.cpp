@@ -1,6 +1,7 @@
 #include "harness/core/engine.hpp"
 
 #include "criminowl/half.hpp"
+#include "criminowl/math/constants.hpp"
 #include "harness/core/float_round.hpp"
 #include "harness/core/vk_context.hpp"
 #include "harness/io/csv.hpp"
@@ -11,8 +12,8 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
-#include <random>
 #include <exception>
+#include <random>
 #include <sstream>
 #include <thread>
 
@@ -84,7 +85,6 @@ namespace {
 constexpr double kFltMax = double(std::numeric_limits<float>::max());
 constexpr double kFltMin = double(std::numeric_limits<float>::min());
 constexpr double kFltTrueMin = double(std::numeric_limits<float>::denorm_min());
-constexpr double kHalfMax = 65504.0;
 
 // the extreme set (docs/design.md).
 const std::vector<std::pair<const char*, double>>& generic_extreme_values() {
@@ -371,7 +371,7 @@ double ulp_distance(double value, double reference) {
 
 double half_ulp_distance(double value, double reference) {
   const float rounded = criminowl::round_to_half(float(criminowl::harness::round_to_float(reference)));
-  return format_ulps(value, reference, rounded, 11, 0x1p-14);
+  return format_ulps(value, reference, rounded, 11, double(criminowl::kFltMinHalf));
 }
 
 // 1/255 in half's ULP: 8 ULP of [0.5, 1) (2^-11), more below; past 1, relative 1/255 of [1, 2)
@@ -462,7 +462,7 @@ ErrorStats compare_with(const FunctionSpec& spec, const InputSet& inputs, const 
         ++ulp_count;
       }
       const bool ok = judge.tolerance.accepts(ulp, abs_error, rel);
-      const bool past_half = judge.half && std::fabs(r) > kHalfMax;
+      const bool past_half = judge.half && std::fabs(r) > double(criminowl::kFltMaxHalf);
       s.past_half_range += past_half;
       if (!ok) ++s.over_tolerance;
       mark(i, size_t(c),

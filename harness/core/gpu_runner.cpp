@@ -25,6 +25,13 @@ namespace criminowl::harness {
 
 namespace {
 
+// vk-f16 needs shaderFloat16; without it, VulkanUnavailable (a usage error of --backend vk-f16).
+void require_float16(const VulkanDeviceInfo& info) {
+  if (!info.float16)
+    throw VulkanUnavailable("the Vulkan device " + info.name +
+                            " has no shaderFloat16, so float16_t arithmetic cannot run on it");
+}
+
 // Samples per dispatch or draw: keeps buffers and textures far below the limits (an SSBO of
 // 2^20 samples of 16 components is 64 MiB; a 2048 x 512 texture is within any 4.1 limit).
 constexpr size_t kBatch = size_t(1) << 20;
@@ -123,9 +130,7 @@ struct GpuRunner::Impl {
     VulkanDevice& device = shared_vulkan_device();
     const bool half = backend == Backend::VkF16;
     const std::string what = spec.name + " (" + backend_name(backend) + ")";
-    if (half && !device.info().float16)
-      throw std::invalid_argument(what + ": the Vulkan device " + device.info().name +
-                                  " has no shaderFloat16, so float16_t arithmetic cannot run on it");
+    if (half) require_float16(device.info());
     std::vector<std::filesystem::path> dirs = spec.glsl_dirs;
     dirs.insert(dirs.end(), library.directories().begin(), library.directories().end());
     const ShaderLibrary search(std::move(dirs));
@@ -332,9 +337,7 @@ std::unique_ptr<GpuRunner> make_gpu_runner(const std::vector<Backend>& backends,
   }
   if (vk) {
     const VulkanDeviceInfo& info = shared_vulkan_device().info();  // first: it may throw
-    if (!info.float16 && std::find(backends.begin(), backends.end(), Backend::VkF16) != backends.end())
-      throw VulkanUnavailable("the Vulkan device " + info.name +
-                              " has no shaderFloat16, so float16_t arithmetic cannot run on it");
+    if (std::find(backends.begin(), backends.end(), Backend::VkF16) != backends.end()) require_float16(info);
     devices << "vulkan: " << info.describe() << std::endl;
     if (!runner) runner = std::make_unique<GpuRunner>(library);
   }
