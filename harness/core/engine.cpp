@@ -15,6 +15,7 @@
 #include <exception>
 #include <random>
 #include <sstream>
+#include <atomic>
 #include <thread>
 
 namespace criminowl::harness {
@@ -393,7 +394,21 @@ struct Judgement {
   const Tolerance& tolerance;
   bool match_nonfinite = false;
   bool half = false;
+  const Envelope* envelope = nullptr;  // the derived envelope, for Tolerance::derived()
 };
+
+// How far into the envelope a result goes: its distance from the reference over the distance
+// from the reference to the envelope's edge on its side, so <= 1 inside (0 for the reference
+// itself), > 1 outside. Where the reference lies outside the envelope (cpu64 computes pi and the
+// other constants exactly, the GPU with their floats), the edge's distance is taken as 0.
+double envelope_ratio(double v, double r, double lo, double hi) {
+  if (v == r) return 0;
+  const double room = v < r ? r - lo : hi - r;
+  const double inside = v >= lo && v <= hi;
+  if (room <= 0) return inside ? 1 : INFINITY;
+  const double ratio = std::fabs(v - r) / room;
+  return inside ? std::min(ratio, 1.0) : std::max(ratio, std::nextafter(1.0, 2.0));
+}
 
 ErrorStats compare_with(const FunctionSpec& spec, const InputSet& inputs, const std::vector<double>& out,
                         const std::vector<double>& reference, const Judgement& judge) {
@@ -458,19 +473,38 @@ ErrorStats compare_with(const FunctionSpec& spec, const InputSet& inputs, const 
       s.max_ulp = std::max(s.max_ulp, ulp);
       if (std::fabs(r) >= kUlpZeroThreshold) s.max_ulp_nonzero = std::max(s.max_ulp_nonzero, ulp);
       s.max_rel = std::max(s.max_rel, rel);
-      s.max_tolerance_ratio = std::max(s.max_tolerance_ratio, judge.tolerance.ratio(ulp, abs_error, rel));
       if (std::isfinite(ulp)) {
         ulp_sum += ulp;
         ++ulp_count;
       }
-      const bool ok = judge.tolerance.accepts(ulp, abs_error, rel);
+      bool ok = false;
+      std::string outside;
+      if (judge.envelope) {
+        const size_t at = i * size_t(out_n) + size_t(c);
+        const double lo = judge.envelope->lo[at], hi = judge.envelope->hi[at];
+        const bool inside = v >= lo && v <= hi;
+        const bool bounds = judge.tolerance.has_bounds() && judge.tolerance.accepts(ulp, abs_error, rel);
+        ok = inside || abs_error == 0 || bounds;
+        double ratio = envelope_ratio(v, r, lo, hi);
+        if (judge.tolerance.has_bounds()) ratio = std::min(ratio, judge.tolerance.ratio(ulp, abs_error, rel));
+        s.max_tolerance_ratio = std::max(s.max_tolerance_ratio, ratio);
+        if (!ok) {
+          ++s.outside_envelope;
+          outside = "outside the GLSL precision envelope [" + number(lo, 9) + ", " + number(hi, 9) +
+                    "] (a driver bug, or a mirror unfaithful to its GLSL)";
+        }
+      } else {
+        s.max_tolerance_ratio = std::max(s.max_tolerance_ratio, judge.tolerance.ratio(ulp, abs_error, rel));
+        ok = judge.tolerance.accepts(ulp, abs_error, rel);
+      }
       const bool past_half = judge.half && std::fabs(r) > double(criminowl::kFltMaxHalf);
       s.past_half_range += past_half;
       if (!ok) ++s.over_tolerance;
       mark(i, size_t(c),
-           ok          ? "largest abs error"
-           : past_half ? "over tolerance (cpu64 past half's 65504)"
-                       : "over tolerance",
+           ok                 ? "largest abs error"
+           : !outside.empty() ? outside
+           : past_half        ? "over tolerance (cpu64 past half's 65504)"
+                              : "over tolerance",
            !ok, abs_error);
     }
   }
@@ -487,6 +521,30 @@ ErrorStats compare(const FunctionSpec& spec, const InputSet& inputs, const std::
   return compare_with(spec, inputs, out, reference, Judgement{spec.error_tolerance});
 }
 
+Envelope derive_envelope(const FunctionSpec& spec, const InputSet& inputs) {
+  if (!spec.cpu_bound)
+    throw std::invalid_argument(spec.name +
+                                " has no mirror on criminowl::bound::Interval, so its envelope cannot be derived: "
+                                "--tolerance derived needs a C++ mirror registered with define<>");
+  const size_t out_n = size_t(spec.output_components());
+  Envelope e;
+  e.lo.resize(inputs.size() * out_n);
+  e.hi.resize(inputs.size() * out_n);
+  e.flags.assign(inputs.size(), 0);
+  std::atomic<size_t> total{0};
+  parallel_chunks(inputs.size(), [&](size_t first, size_t last) {
+    size_t local = 0;
+    for (size_t i = first; i < last; ++i) {
+      const criminowl::bound::Enclosure r = spec.cpu_bound(inputs.sample(i), &e.lo[i * out_n], &e.hi[i * out_n]);
+      e.flags[i] = uint8_t((r.undecided ? Envelope::kUndecided : 0) | (r.lost ? Envelope::kLost : 0));
+      local += r.paths;
+    }
+    total += local;
+  });
+  e.paths = total;
+  return e;
+}
+
 namespace {
 std::string describe_sample(const FunctionSpec& spec, const InputSet& inputs, size_t i) {
   std::string text = format_input(spec, inputs.sample(i));
@@ -499,6 +557,77 @@ std::string describe_sample(const FunctionSpec& spec, const InputSet& inputs, si
   return text;
 }
 }  // namespace
+
+ErrorStats compare_derived(const FunctionSpec& spec, const InputSet& inputs, const std::vector<double>& out,
+                           const std::vector<double>& reference, const Envelope& envelope) {
+  const size_t out_n = size_t(spec.output_components());
+  if (envelope.lo.size() != inputs.size() * out_n)
+    throw std::invalid_argument(spec.name + ": the envelope has " + std::to_string(envelope.lo.size()) +
+                                " values for " + std::to_string(inputs.size() * out_n));
+  ErrorStats s = compare_with(spec, inputs, out, reference, Judgement{spec.error_tolerance, false, false, &envelope});
+  s.derived = true;
+  std::vector<double> widths, widths_ulp;
+  widths.reserve(inputs.size() * out_n);
+  widths_ulp.reserve(inputs.size() * out_n);
+  std::vector<std::pair<double, size_t>> ill;  // (relative width, sample)
+  double widest = -1;
+  std::optional<size_t> widest_sample;
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    const bool checked = inputs.kinds[i] != SampleKind::Extreme;
+    if (checked) {
+      s.undecided += (envelope.flags[i] & Envelope::kUndecided) != 0;
+      s.lost += (envelope.flags[i] & Envelope::kLost) != 0;
+    }
+    double worst_relative = 0;
+    for (size_t c = 0; c < out_n; ++c) {
+      const size_t at = i * out_n + c;
+      const double width = envelope.hi[at] - envelope.lo[at];
+      const double r = reference[at];
+      if (!std::isfinite(r)) continue;
+      // Relative to the value, or to kUlpZeroThreshold nearer 0 (where a float's spacing, and so
+      // any relative measure, shrinks to nothing).
+      const double relative = width == 0 ? 0 : width / std::max(std::fabs(r), kUlpZeroThreshold);
+      worst_relative = std::max(worst_relative, relative);
+      if (!checked || (envelope.flags[i] & Envelope::kLost)) continue;
+      widths.push_back(width);
+      if (width > widest) {
+        widest = width;
+        widest_sample = i;
+      }
+      if (std::fabs(r) >= kUlpZeroThreshold) widths_ulp.push_back(width / criminowl::bound::detail::float_ulp(r));
+    }
+    if (worst_relative > 1) ill.emplace_back(worst_relative, i);
+  }
+  auto max_and_median = [](std::vector<double>& v, double& max, double& median) {
+    if (v.empty()) return;
+    max = *std::max_element(v.begin(), v.end());
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+    median = v[v.size() / 2];
+  };
+  auto envelope_of = [&](size_t i) {
+    std::string values;
+    for (size_t c = 0; c < out_n; ++c)
+      values += (c ? ", " : "") + std::string("[") + number(envelope.lo[i * out_n + c], 6) + ", " +
+                number(envelope.hi[i * out_n + c], 6) + "]";
+    return values;
+  };
+  if (widest_sample)
+    s.derived_widest_input =
+        describe_sample(spec, inputs, *widest_sample) + " -> envelope " + envelope_of(*widest_sample);
+  max_and_median(widths, s.derived_max_width, s.derived_median_width);
+  max_and_median(widths_ulp, s.derived_max_width_ulp, s.derived_median_width_ulp);
+  s.ill_conditioned = ill.size();
+  const size_t listed = std::min(ill.size(), kDifferentialInputs);
+  std::partial_sort(ill.begin(), ill.begin() + std::ptrdiff_t(listed), ill.end(), [](const auto& a, const auto& b) {
+    return a.first > b.first || (a.first == b.first && a.second < b.second);
+  });
+  for (size_t k = 0; k < listed; ++k) {
+    const size_t i = ill[k].second;
+    s.ill_conditioned_inputs.push_back(describe_sample(spec, inputs, i) + " -> cpu64 " +
+                                       number(reference[i * out_n], 6) + ", envelope " + envelope_of(i));
+  }
+  return s;
+}
 
 namespace {
 double max_abs_difference(const FunctionSpec& spec, const InputSet& inputs, const std::vector<double>& a,
@@ -592,6 +721,8 @@ std::vector<CheckRow> check(const std::vector<const FunctionSpec*>& functions, c
   for (const FunctionSpec* spec : functions) {
     const InputSet inputs = make_inputs(*spec, options.inputs);
     const std::vector<double> reference = evaluate(*spec, Backend::Cpu64, inputs, nullptr);
+    std::optional<Envelope> envelope;
+    if (spec->error_tolerance.envelope) envelope = derive_envelope(*spec, inputs);
     std::vector<double> float_mirror;    // cpu32, computed once when a GPU row needs it
     std::vector<double> gl_out, vk_out;  // kept for the differential
     double gl_error = 0, vk_error = 0;
@@ -623,7 +754,8 @@ std::vector<CheckRow> check(const std::vector<const FunctionSpec*>& functions, c
       row.function = spec->name;
       row.backend = backend;
       row.stats = half ? compare_with(*spec, in, out, half_reference, Judgement{half_display_tolerance(), false, true})
-                       : compare(*spec, inputs, out, reference);
+                  : envelope ? compare_derived(*spec, inputs, out, reference, *envelope)
+                             : compare(*spec, inputs, out, reference);
       if (backend_is_gpu(backend) && !half) {
         if (float_mirror.empty()) float_mirror = evaluate(*spec, Backend::Cpu32, inputs, nullptr);
         row.stats.max_abs_vs_cpu32 = max_abs_difference(*spec, inputs, out, float_mirror);
@@ -677,6 +809,12 @@ std::vector<CheckRow> compare_expected(const FunctionSpec& spec, const InputSet&
   if (outputs.size() != backends.size() || seconds.size() != backends.size())
     throw std::invalid_argument(spec.name + ": one output and one time per backend");
   std::vector<CheckRow> rows;
+  if (tolerance.envelope && !spec.cpu_bound)
+    throw std::invalid_argument(spec.name +
+                                " has no C++ mirror, so no envelope can be derived for it: give --tolerance as "
+                                "ulp:N, abs:X or rel:X");
+  std::optional<Envelope> envelope;
+  if (tolerance.envelope) envelope = derive_envelope(spec, inputs);
   for (size_t b = 0; b < backends.size(); ++b) {
     if (outputs[b].size() != values)
       throw std::invalid_argument(spec.name + " on " + backend_name(backends[b]) + ": " +
@@ -684,7 +822,8 @@ std::vector<CheckRow> compare_expected(const FunctionSpec& spec, const InputSet&
     CheckRow row;
     row.function = spec.name;
     row.backend = backends[b];
-    row.stats = compare_with(spec, inputs, outputs[b], expected, Judgement{tolerance, true});
+    row.stats = compare_with(spec, inputs, outputs[b], expected,
+                             Judgement{tolerance, true, false, envelope ? &*envelope : nullptr});
     row.tolerance = tolerance.describe();
     row.reference = "expected";
     row.seconds = seconds[b];
@@ -692,6 +831,11 @@ std::vector<CheckRow> compare_expected(const FunctionSpec& spec, const InputSet&
     rows.push_back(std::move(row));
   }
   return rows;
+}
+
+double derived_tightness(const ErrorStats& s) {
+  if (!s.derived || s.max_abs == 0) return -1;
+  return s.derived_max_width / s.max_abs;
 }
 
 std::string format_input(const FunctionSpec& spec, const double* values) {
@@ -756,6 +900,9 @@ std::string format_differential(const std::vector<DifferentialRow>& rows, bool i
 std::string format_table(const std::vector<CheckRow>& rows) {
   const std::vector<std::string> header = {"function", "backend",  "samples", "max ulp", "mean ulp",  "max abs",
                                            "max rel",  "vs cpu32", "nan/inf", "range",   "tolerance", "pass"};
+  const bool derived = std::any_of(rows.begin(), rows.end(), [](const CheckRow& r) { return r.stats.derived; });
+  std::vector<std::string> head = header;
+  if (derived) head.insert(head.end() - 2, {"env ulp max/med", "env abs max", "tightness", "undecided"});
   std::vector<std::vector<std::string>> cells;
   for (const auto& r : rows) {
     const ErrorStats& s = r.stats;
@@ -764,14 +911,40 @@ std::string format_table(const std::vector<CheckRow>& rows) {
          number(s.max_abs), number(s.max_rel), s.max_abs_vs_cpu32 < 0 ? "-" : number(s.max_abs_vs_cpu32),
          std::to_string(s.nan) + "/" + std::to_string(s.inf),
          s.out_of_range ? std::to_string(s.out_of_range) + " out" : "ok", r.tolerance, s.pass ? "pass" : "FAIL"});
+    if (derived) {
+      std::vector<std::string> extra = {"-", "-", "-", "-"};
+      if (s.derived) {
+        extra = {number(s.derived_max_width_ulp) + "/" + number(s.derived_median_width_ulp),
+                 number(s.derived_max_width), derived_tightness(s) < 0 ? "-" : number(derived_tightness(s)),
+                 std::to_string(s.undecided) + (s.lost ? " (" + std::to_string(s.lost) + " lost)" : "")};
+      }
+      cells.back().insert(cells.back().end() - 2, extra.begin(), extra.end());
+    }
   }
   std::ostringstream out;
-  out << format_columns(header, cells);
+  out << format_columns(head, cells);
+  if (derived)
+    out << "  env: the GLSL precision envelope's width hi - lo (max and median; ULP at the cpu64 value); tightness: "
+           "its max over the max abs error; ULP where |cpu64| >= 2^-20; undecided: samples that straddle a comparison "
+           "or floor\n";
   for (const auto& r : rows) {
     if (r.stats.pass || !r.stats.worst) continue;
     out << "  " << r.function << " on " << backend_name(r.backend) << ": " << r.stats.worst_reason << " at sample "
         << *r.stats.worst << " [" << r.worst_input << "], got " << number(r.stats.worst_value, 9) << ", "
         << (r.reference.empty() ? "cpu64" : r.reference) << " " << number(r.stats.worst_reference, 9) << "\n";
+  }
+  // The ill-conditioned samples, once per function (every backend shares the envelope).
+  std::string last;
+  for (const auto& r : rows) {
+    if (!r.stats.derived || r.function == last || r.stats.ill_conditioned == 0) continue;
+    last = r.function;
+    out << "  " << r.function << ": " << r.stats.ill_conditioned
+        << " samples where the envelope is wider than the value, or than 2^-20 near 0 (no correct digit is guaranteed)"
+        << (r.stats.ill_conditioned > r.stats.ill_conditioned_inputs.size()
+                ? ", the widest " + std::to_string(r.stats.ill_conditioned_inputs.size())
+                : std::string())
+        << ":\n";
+    for (const auto& line : r.stats.ill_conditioned_inputs) out << "    " << line << "\n";
   }
   return out.str();
 }
@@ -779,14 +952,24 @@ std::string format_table(const std::vector<CheckRow>& rows) {
 std::string format_csv(const std::vector<CheckRow>& rows) {
   std::ostringstream out;
   out << "function,backend,samples,checked,max_ulp,mean_ulp,max_abs,max_rel,max_abs_vs_cpu32,nan,inf,out_of_range,"
-         "over_tolerance,tolerance,pass,seconds\n";
+         "over_tolerance,tolerance,pass,seconds,derived_max_width,derived_median_width,derived_max_width_ulp,"
+         "derived_median_width_ulp,tightness,undecided,lost,outside_envelope,ill_conditioned\n";
   for (const auto& r : rows) {
     const ErrorStats& s = r.stats;
     out << r.function << "," << backend_name(r.backend) << "," << s.samples << "," << s.checked << ","
         << number(s.max_ulp, 9) << "," << number(s.mean_ulp, 9) << "," << number(s.max_abs, 9) << ","
         << number(s.max_rel, 9) << "," << (s.max_abs_vs_cpu32 < 0 ? "" : number(s.max_abs_vs_cpu32, 9)) << "," << s.nan
         << "," << s.inf << "," << s.out_of_range << "," << s.over_tolerance << ",\"" << r.tolerance << "\","
-        << (s.pass ? "pass" : "fail") << "," << number(r.seconds, 6) << "\n";
+        << (s.pass ? "pass" : "fail") << "," << number(r.seconds, 6);
+    if (s.derived) {
+      out << "," << number(s.derived_max_width, 9) << "," << number(s.derived_median_width, 9) << ","
+          << number(s.derived_max_width_ulp, 9) << "," << number(s.derived_median_width_ulp, 9) << ","
+          << (derived_tightness(s) < 0 ? std::string() : number(derived_tightness(s), 6)) << "," << s.undecided << ","
+          << s.lost << "," << s.outside_envelope << "," << s.ill_conditioned;
+    } else {
+      out << ",,,,,,,,,";
+    }
+    out << "\n";
   }
   return out.str();
 }

@@ -122,6 +122,9 @@ std::vector<double> evaluate(const FunctionSpec& spec, Backend backend, const In
 // (ErrorStats::max_ulp_nonzero). 2^-20, about 1e-6: 8 float ULP at 1, and below any display step.
 constexpr double kUlpZeroThreshold = 0x1p-20;
 
+// How many inputs a report lists (disagreements, ill-conditioned samples).
+constexpr size_t kDifferentialInputs = 10;
+
 struct ErrorStats {
   size_t samples = 0;
   size_t checked = 0;  // samples held to the tolerance (random and grid)
@@ -142,6 +145,23 @@ struct ErrorStats {
   // Half backends: checked result components whose cpu64 value is past half's largest, 65504
   // (no half result can be within 1/255 of it: the function breaks by range there).
   size_t past_half_range = 0;
+  // The derived envelope (filled when the tolerance is Tolerance::derived(), on the float
+  // backends; `derived` says whether it was). Widths are hi - lo over the checked result
+  // components, absolute and in float ULP at the cpu64 value (where |cpu64| >= kUlpZeroThreshold,
+  // as max_ulp_nonzero); `undecided` counts the samples
+  // whose envelope hulls the outcomes of straddled decisions, `lost` those it could not follow
+  // (held to nothing: [-inf, inf]); `outside_envelope` the checked components outside.
+  bool derived = false;
+  double derived_max_width = 0, derived_median_width = 0;
+  double derived_max_width_ulp = 0, derived_median_width_ulp = 0;
+  size_t undecided = 0, lost = 0, outside_envelope = 0;
+  std::string derived_widest_input;  // the checked sample of the widest envelope, and the envelope
+  // Every sample (extremes too) whose envelope is wider than its cpu64 value's magnitude (or than
+  // kUlpZeroThreshold, nearer 0): no correct digit is left for a conforming implementation there
+  // (ill_conditioned counts them;
+  // ill_conditioned_inputs holds the first kDifferentialInputs, worst first).
+  size_t ill_conditioned = 0;
+  std::vector<std::string> ill_conditioned_inputs;
   // The checked sample with the largest abs error (or the first NaN/Inf or out-of-range sample).
   std::optional<size_t> worst;
   std::string worst_reason;
@@ -164,6 +184,22 @@ const Tolerance& half_display_tolerance();
 
 ErrorStats compare(const FunctionSpec& spec, const InputSet& inputs, const std::vector<double>& out,
                    const std::vector<double>& reference);
+
+// What a conforming GLSL implementation may return for each sample: the mirror run on
+// criminowl::bound::Interval (spec.cpu_bound), on every hardware thread.
+struct Envelope {
+  std::vector<double> lo, hi;  // inputs.size() * output_components()
+  std::vector<uint8_t> flags;  // per sample: kUndecided, kLost
+  static constexpr uint8_t kUndecided = 1, kLost = 2;
+  size_t paths = 0;  // mirror runs in all (one per sample where nothing straddled)
+};
+// Throws std::invalid_argument when the function has no Interval instantiation of its mirror.
+Envelope derive_envelope(const FunctionSpec& spec, const InputSet& inputs);
+
+// compare() against the envelope: a component passes when it lies in [lo, hi] (or within the
+// tolerance's own bounds, where it has any), and the derived columns of ErrorStats are filled.
+ErrorStats compare_derived(const FunctionSpec& spec, const InputSet& inputs, const std::vector<double>& out,
+                           const std::vector<double>& reference, const Envelope& envelope);
 
 struct CheckRow {
   std::string function;
@@ -196,7 +232,6 @@ struct DifferentialRow {
   // The first samples beyond the tolerance (at most kDifferentialInputs): "input -> a, b".
   std::vector<std::string> disagreements;
 };
-constexpr size_t kDifferentialInputs = 10;
 
 // Checks each function on each backend against cpu64; `gpu` may be null when no GPU backend is
 // asked. With `differential`, and vk among the backends with gl or gl-frag, it also gets one
@@ -219,6 +254,10 @@ std::vector<CheckRow> compare_expected(const FunctionSpec& spec, const InputSet&
                                        const std::vector<Backend>& backends,
                                        const std::vector<std::vector<double>>& outputs,
                                        const std::vector<double>& seconds);
+
+// The derived envelope's max width over the max abs error (how much room the GLSL rules leave
+// beyond what this backend used); -1 when not derived or the error is 0.
+double derived_tightness(const ErrorStats& s);
 
 // The accuracy table as text (aligned columns) and as CSV.
 std::string format_table(const std::vector<CheckRow>& rows);

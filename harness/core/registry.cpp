@@ -45,13 +45,14 @@ std::string Tolerance::describe() const {
     out << sep << "rel " << rel;
   }
   const std::string text = out.str();
+  if (envelope) return text.empty() ? "derived" : "derived | " + text;
   return text.empty() ? "exact" : text;
 }
 
 Tolerance parse_tolerance(const std::string& text) {
   auto fail = [&](const std::string& what) {
     throw std::invalid_argument("tolerance \"" + text + "\": " + what +
-                                " (expected ulp:N, abs:X or rel:X, or several joined by commas)");
+                                " (expected ulp:N, abs:X, rel:X or derived, or several joined by commas)");
   };
   Tolerance t;
   t.reason = "given as " + text;
@@ -65,6 +66,12 @@ Tolerance parse_tolerance(const std::string& text) {
     part = first == std::string::npos ? "" : part.substr(first, last - first + 1);
     const size_t colon = part.find(':');
     if (part.empty()) fail("an empty part");
+    if (part == "derived") {
+      if (t.envelope) fail("\"derived\" is given twice");
+      t.envelope = true;
+      start = comma + 1;
+      continue;
+    }
     if (colon == std::string::npos) fail("\"" + part + "\" has no ':'");
     const std::string kind = part.substr(0, colon), value = part.substr(colon + 1);
     double v = 0;

@@ -19,7 +19,7 @@
 
 #include <glm/glm.hpp>
 
-#include "criminowl/half.hpp"
+#include "criminowl/scalar.hpp"
 
 #include <cstddef>
 #include <filesystem>
@@ -77,14 +77,23 @@ struct Domain {
 
 // A sample passes when any one bound holds: ulp <= ulp, or abs <= abs, or rel <= rel. A bound of 0
 // is not used (except that an exact result always passes).
+//
+// Tolerance::derived() sets no number: a result passes when it lies inside the envelope that the
+// mirror on criminowl::bound::Interval derives from the GLSL 4.60 precision rules for the same
+// float inputs (criminowl/bound.hpp); outside, no conforming implementation could have returned
+// it. Combined with bounds ("derived,abs:1e-6"), a sample passes when it is inside or within one.
 struct Tolerance {
   double ulp = 0;
   double abs = 0;
   double rel = 0;
   std::string reason;
+  bool envelope = false;  // the derived envelope (Tolerance::derived())
 
   static Tolerance absolute(double abs, std::string reason) { return {0, abs, 0, std::move(reason)}; }
   static Tolerance ulps(double ulp, std::string reason) { return {ulp, 0, 0, std::move(reason)}; }
+  static Tolerance derived(std::string reason = "the GLSL 4.60 precision envelope of the mirror's operations") {
+    return {0, 0, 0, std::move(reason), true};
+  }
   Tolerance& or_ulps(double u) {
     ulp = u;
     return *this;
@@ -94,15 +103,17 @@ struct Tolerance {
     return *this;
   }
 
+  // The hand-set bounds (not the envelope, which compare() applies per sample).
   bool accepts(double ulp_error, double abs_error, double rel_error) const;
+  bool has_bounds() const { return ulp > 0 || abs > 0 || rel > 0; }
   // How far into the tolerance an error goes: the smallest of error / bound over the bounds set
   // (a sample passes when one holds), so <= 1 passes, and 0 for an exact result; infinite when no
   // bound is set. The datasheet's accuracy axis: comparable across functions where raw ULP is not.
   double ratio(double ulp_error, double abs_error, double rel_error) const;
-  std::string describe() const;  // "abs 2e-06" or "4 ulp | abs 1e-06"
+  std::string describe() const;  // "abs 2e-06", "4 ulp | abs 1e-06", "derived" or "derived | abs 1e-06"
 };
 
-// A tolerance from its text: "ulp:N", "abs:X" or "rel:X", or several joined by commas ("ulp:4,abs:1e-6");
+// A tolerance from its text: "ulp:N", "abs:X", "rel:X" or "derived", or several joined by commas ("ulp:4,abs:1e-6");
 // a sample passes when any one holds. Throws std::invalid_argument naming the part that is wrong.
 // The reason recorded is "given as <text>".
 Tolerance parse_tolerance(const std::string& text);
@@ -113,6 +124,10 @@ using Cpu64Fn = std::function<void(const double* in, double* out)>;
 // The mirror in half (criminowl::half): floats in, each rounded to half first, and the half results
 // out as floats (exact).
 using Cpu16Fn = std::function<void(const float* in, float* out)>;
+// The mirror on criminowl::bound::Interval (criminowl/bound.hpp): the exact float inputs in, and
+// for each result component the envelope [lo, hi] of what a conforming GLSL implementation may
+// return; the enclosure says whether a decision straddled (the sample is "undecided").
+using CpuBoundFn = std::function<bound::Enclosure(const double* in, double* lo, double* hi)>;
 
 struct FunctionSpec {
   std::string name;          // registry name, also the GLSL function called
@@ -123,7 +138,8 @@ struct FunctionSpec {
   ValueType result;
   Cpu32Fn cpu32;
   Cpu64Fn cpu64;
-  Cpu16Fn cpu16;  // set by define<>; empty for a function read from its GLSL
+  Cpu16Fn cpu16;         // set by define<>; empty for a function read from its GLSL
+  CpuBoundFn cpu_bound;  // set by define<>; empty for a function read from its GLSL
   Domain input_domain;
   Tolerance error_tolerance;
   std::optional<Range> documented_range;  // every finite input must give a result in here
@@ -266,7 +282,8 @@ E load_scalar(S value) {
 
 template <class V, class S>
 V load(const S* in, int& at) {
-  if constexpr (std::is_arithmetic_v<V> || std::is_same_v<V, criminowl::half>) {
+  if constexpr (std::is_arithmetic_v<V> || std::is_same_v<V, criminowl::half> ||
+                std::is_same_v<V, criminowl::bound::Interval>) {
     return load_scalar<V>(in[at++]);
   } else {
     V v;
@@ -295,6 +312,31 @@ auto make_evaluator_on(F f) {
   };
 }
 
+template <class V>
+void store_bounds(const V& v, bound::Interval* out) {
+  if constexpr (std::is_same_v<V, bound::Interval>) {
+    out[0] = v;
+  } else {
+    for (int i = 0; i < V::length(); ++i) out[i] = v[i];
+  }
+}
+
+// The mirror on Interval: every path of its straddling decisions, hulled (bound::enclose).
+template <class R, class... A, class F>
+auto make_bound_evaluator(F f) {
+  using I = bound::Interval;
+  return [f](const double* in, double* lo, double* hi) {
+    return bound::enclose(
+        glsl_traits<R>::n,
+        [&](I* out) {
+          int at = 0;
+          auto args = std::tuple<rebind_t<A, I>...>{load<rebind_t<A, I>>(in, at)...};
+          store_bounds(rebind_t<R, I>(std::apply(f, args)), out);
+        },
+        lo, hi);
+  };
+}
+
 template <class T, class R, class... A, class F>
 auto make_evaluator(F f) {
   return make_evaluator_on<T, T, R, A...>(f);
@@ -316,6 +358,7 @@ struct signature<R(A...)> {
     spec.cpu32 = make_evaluator<float, R, A...>(f);
     spec.cpu64 = make_evaluator<double, R, A...>(f);
     spec.cpu16 = make_evaluator_on<criminowl::half, float, R, A...>(f);
+    spec.cpu_bound = make_bound_evaluator<R, A...>(f);
   }
 };
 

@@ -308,7 +308,7 @@ void register_geometry(Registry& registry) {
           .describe("1 + (maxLevel - 1) mask: exactly 1 where the mask is 0")
           .domain({{-0.5, 1.5}, {0, 70}})
           .result_range(1, 64)
-          .tolerance(Tolerance::absolute(tol::kTessLevelAbs, "one product and one sum of terms <= 64")));
+          .tolerance(Tolerance::absolute(tol::kTessLevelAbs, "two products and one sum of terms <= 64")));
 
   registry.add(
       define<Vec3(float, int)>("morphWeights", "criminowl/geometry/morphBlend.glsl", {"blend", "count"},

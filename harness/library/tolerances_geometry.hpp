@@ -25,7 +25,7 @@ constexpr double kEyeEdgeMaskAbs = 2e-4;
 // depth <= 0.1 times (eye's kEyeAbs 1e-3 plus eyeCoordinates' 2e-5 on q times the pattern's
 // slope <= 60 and the rim's slope 15): 0.1 * 2.5e-3.
 constexpr double kEyeDisplacementAbs = 2.5e-4;
-// One product and one sum of terms <= 64: 0.5 ULP(64) = 3.8e-6 each.
+// Two products and one sum of terms <= 64 (mix): 0.5 ULP(64) = 3.8e-6 each.
 constexpr double kTessLevelAbs = 2e-5;
 // The indices are exact; t^2 (3 - 2t) for t in [0, 1) takes four roundings of values <= 3.
 constexpr double kMorphWeightsAbs = 1e-6;

@@ -1,8 +1,11 @@
-// The scalar types the mirrors are templates on: float, double and criminowl::half, with GLM.
+// The scalar types the mirrors are templates on: float, double, criminowl::half and
+// criminowl::bound::Interval (the GLSL precision envelope), with GLM.
 // Every mirror header includes this (not <glm/glm.hpp> alone), so that GLM's functions on half
-// (criminowl/half.hpp) are declared before any mirror template that calls them.
+// and on Interval (criminowl/half.hpp, criminowl/bound.hpp) are declared before any mirror
+// template that calls them.
 #pragma once
 
 #include <glm/glm.hpp>
 
 #include "criminowl/half.hpp"
+#include "criminowl/bound.hpp"

@@ -21,7 +21,7 @@ T F_Dielectric(T VoH, T eta) {
   const T e = (eta - T(1)) * (eta + T(1));
   const T g2 = e + c * c;
   if (!(g2 >= fltMin<T>())) return T(1);
-  const T g = std::sqrt(g2);
+  const T g = glm::sqrt(g2);
   const T s = g + c;
   const T m = e / s;
   const T a = m / s;

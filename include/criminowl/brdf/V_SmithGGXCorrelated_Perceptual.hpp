@@ -21,8 +21,8 @@ T V_SmithGGXCorrelated_Perceptual(T NoV, T NoL, T roughness) {
   const T r = glm::clamp(roughness, T(0), T(1));
   const T alpha = glm::max(r * r, T(kGGXMinAlpha));
   const T a2 = alpha * alpha;
-  const T lambdaV = NoL * std::sqrt(NoV * NoV * (T(1) - a2) + a2);
-  const T lambdaL = NoV * std::sqrt(NoL * NoL * (T(1) - a2) + a2);
+  const T lambdaV = NoL * glm::sqrt(NoV * NoV * (T(1) - a2) + a2);
+  const T lambdaL = NoV * glm::sqrt(NoL * NoL * (T(1) - a2) + a2);
   return T(0.5) / glm::max(lambdaV + lambdaL, T(kVisibilityMinDenominator));
 }
 

@@ -12,7 +12,7 @@ constexpr float kTessMaxLevel = 64.0f;
 template <class T>
 T tessLevel(T mask, T maxLevel) {
   T top = glm::clamp(maxLevel, T(1), T(kTessMaxLevel));
-  return T(1) + (top - T(1)) * glm::clamp(mask, T(0), T(1));
+  return glm::mix(T(1), top, glm::clamp(mask, T(0), T(1)));
 }
 
 }  // namespace criminowl

@@ -105,20 +105,30 @@ CRIMINOWL_FORCE_INLINE T gradientnoiseFloor(T x) {
 // from SSE4.1 on (std::max(x, y) is x < y ? y : x and std::min(x, y) is y < x ? y : x, GLM's
 // comparisons), and with IntFloor the int32 floor where it applies. Batch: the select and the
 // floor above.
+// On bound::Interval, its own floor, max and min (a hull, where std::max would decide).
 template <bool IntFloor>
 struct GradientnoiseScalarOps {
   static constexpr bool kIntFloor = IntFloor;
   template <class T>
   static CRIMINOWL_FORCE_INLINE T floor(T x) {
-    return std::floor(x);
+    if constexpr (kIsBound<T>)
+      return bound::floor(x);
+    else
+      return std::floor(x);
   }
   template <class T>
   static CRIMINOWL_FORCE_INLINE T max(T x, T y) {
-    return std::max(x, y);
+    if constexpr (kIsBound<T>)
+      return bound::max(x, y);
+    else
+      return std::max(x, y);
   }
   template <class T>
   static CRIMINOWL_FORCE_INLINE T min(T x, T y) {
-    return std::min(x, y);
+    if constexpr (kIsBound<T>)
+      return bound::min(x, y);
+    else
+      return std::min(x, y);
   }
 };
 struct GradientnoiseLaneOps {

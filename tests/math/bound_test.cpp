@@ -1,0 +1,190 @@
+// criminowl::bound::Interval (include/criminowl/bound.hpp): each operation's envelope is what the
+// GLSL 4.60 precision table allows, no less (every conforming result inside) and no more (exact
+// operations stay exact); decisions on straddling intervals are enumerated by enclose().
+#include "criminowl/bound.hpp"
+
+#include <catch2/catch.hpp>
+#include <cfloat>
+#include <cmath>
+#include <random>
+
+#include "criminowl/math/constants.hpp"
+#include "criminowl/math/safesmoothstep.hpp"
+#include "criminowl/noise/fbm.hpp"
+#include "criminowl/pattern/eye.hpp"
+
+namespace {
+
+using criminowl::bound::enclose;
+using criminowl::bound::Enclosure;
+using criminowl::bound::Interval;
+
+// The float spacing at x (x a normal float): the distance to the next float away from 0.
+double ulp(float x) { return double(std::nextafter(std::fabs(x), INFINITY)) - double(std::fabs(x)); }
+
+}  // namespace
+
+TEST_CASE("bound: exact operations stay points, inexact ones span their two neighbours", "[bound]") {
+  const Interval p = Interval(0.5f) * Interval(3.0f) + Interval(0.25f);
+  CHECK(p.is_point());
+  CHECK(p.lo() == 1.75);
+  // 1 + 2^-30 lies between 1 and the next float: the rounding mode is undefined, so both.
+  const Interval s = Interval(1.0f) + Interval(0x1p-30f);
+  CHECK(s.lo() == 1.0);
+  CHECK(s.hi() == double(std::nextafter(1.0f, 2.0f)));
+  // A product of floats that is not a float: its two neighbours.
+  const float a = 1.1f, b = 1.3f;
+  const Interval m = Interval(a) * Interval(b);
+  const double exact = double(a) * double(b);
+  CHECK(m.lo() < exact);
+  CHECK(m.hi() > exact);
+  CHECK(float(m.hi()) == std::nextafter(float(m.lo()), 2.0f));
+}
+
+TEST_CASE("bound: division, exp2, log2, inversesqrt and sqrt get the GLSL table's allowance", "[bound]") {
+  // 1 / 3: every float within 2.5 ULP of the exact quotient.
+  const Interval q = Interval(1.0f) / Interval(3.0f);
+  const double third = 1.0 / 3.0, u = ulp(float(third));
+  CHECK(q.contains(third));
+  CHECK(q.lo() >= third - 2.5 * u);
+  CHECK(q.lo() < third - 1.5 * u);  // the smallest float at or above third - 2.5 ULP
+  CHECK(q.hi() <= third + 2.5 * u);
+  CHECK(q.hi() > third + 1.5 * u);
+  // exp2(10) = 1024 is exact, but GLSL allows 3 + 2 |x| = 23 ULP.
+  const Interval e = criminowl::bound::exp2(Interval(10.0f));
+  CHECK(e.lo() == Approx(1024.0 - 23 * ulp(1023.9f)).margin(1e-9));
+  CHECK(e.hi() == Approx(1024.0 + 23 * ulp(1024.0f)).margin(1e-9));
+  // log2 inside [0.5, 2]: 2^-21 absolute, around log2(1.5).
+  const Interval l = criminowl::bound::log2(Interval(1.5f));
+  CHECK(l.contains(std::log2(1.5)));
+  CHECK(l.width() <= 2 * 0x1p-21 + 2 * ulp(0.585f));
+  CHECK(l.width() >= 2 * 0x1p-21 - 2 * ulp(0.585f));
+  // log2 outside: 3 ULP.
+  const Interval l8 = criminowl::bound::log2(Interval(8.0f));
+  CHECK(l8.lo() == 3.0 - 3 * ulp(2.99f));
+  CHECK(l8.hi() == 3.0 + 3 * ulp(3.0f));
+  // sqrt inherits from 1 / inversesqrt: wider than either alone, holding the exact root.
+  const Interval r = criminowl::bound::sqrt(Interval(2.0f));
+  CHECK(r.contains(std::sqrt(2.0)));
+  CHECK(r.width() > 4 * ulp(1.41f));
+  CHECK(r.width() < 12 * ulp(1.41f));
+  // log of 0 and inversesqrt of a negative are undefined: anything.
+  CHECK(criminowl::bound::log2(Interval(0.0f)).is_everything());
+  CHECK(criminowl::bound::inversesqrt(Interval(-1.0f)).is_everything());
+  CHECK((Interval(1.0f) / Interval(0.0f)).is_everything());
+}
+
+TEST_CASE("bound: sin and cos get 2^-11 absolute in [-pi, pi], more outside", "[bound]") {
+  const Interval s = criminowl::bound::sin(Interval(1.0f));
+  CHECK(s.contains(std::sin(double(1.0f))));
+  CHECK(s.width() == Approx(2 * 0x1p-11).epsilon(1e-3));
+  const Interval c = criminowl::bound::cos(Interval(100.0f));
+  CHECK(c.contains(std::cos(100.0)));
+  CHECK(c.width() > 2 * 0x1p-11 + 2 * 100 * 0x1p-22 - 1e-6);
+  // A crest inside the interval: the top is 1 (plus the allowance), not the ends' values.
+  const Interval wide = criminowl::bound::sin(Interval::hull(1.5, 1.7));
+  CHECK(wide.hi() >= 1.0 + 0x1p-11 - 1e-9);
+}
+
+TEST_CASE("bound: denormals may flush to zero", "[bound]") {
+  const Interval d(1e-40f);
+  CHECK(d.lo() == 0.0);
+  CHECK(d.hi() == double(1e-40f));
+  // FLT_MIN / 4 is a denormal result: 0 is allowed as well.
+  const Interval q = Interval(FLT_MIN) * Interval(0.25f);
+  CHECK(q.lo() == 0.0);
+  CHECK(q.hi() == double(FLT_MIN) * 0.25);
+  CHECK(Interval(FLT_MIN).is_point());
+}
+
+TEST_CASE("bound: min, max, clamp and abs are hulls, not decisions", "[bound]") {
+  const Interval x = Interval::hull(-1.0, 2.0);
+  Enclosure e;
+  double lo = 0, hi = 0;
+  e = enclose(
+      1,
+      [&](Interval* out) {
+        out[0] = criminowl::bound::clamp(x, Interval(0.0f), Interval(1.0f)) + criminowl::bound::abs(x);
+      },
+      &lo, &hi);
+  CHECK(e.paths == 1);
+  CHECK_FALSE(e.undecided);
+  CHECK(lo == 0.0);
+  CHECK(hi == 3.0);
+}
+
+TEST_CASE("bound: a straddled comparison runs both branches and hulls them", "[bound]") {
+  const float one_up = std::nextafter(1.0f, 2.0f), one_down = std::nextafter(1.0f, 0.0f);
+  const Interval x = Interval::hull(one_down, one_up);
+  double lo = 0, hi = 0;
+  const Enclosure e = enclose(
+      1, [&](Interval* out) { out[0] = x < Interval(1.0f) ? Interval(-5.0f) : Interval(7.0f); }, &lo, &hi);
+  CHECK(e.paths == 2);
+  CHECK(e.undecided);
+  CHECK_FALSE(e.lost);
+  CHECK(lo == -5.0);
+  CHECK(hi == 7.0);
+  // Two independent straddles: four paths.
+  const Enclosure four = enclose(
+      1,
+      [&](Interval* out) {
+        const Interval a = x < Interval(1.0f) ? Interval(1.0f) : Interval(2.0f);
+        const Interval b = x >= Interval(1.0f) ? Interval(10.0f) : Interval(20.0f);
+        out[0] = a + b;
+      },
+      &lo, &hi);
+  CHECK(four.paths == 4);
+  CHECK(lo == 11.0);
+  CHECK(hi == 22.0);
+  // floor across an integer is one decision; the fraction follows each branch.
+  const Enclosure f = enclose(
+      1, [&](Interval* out) { out[0] = criminowl::bound::fract(x); }, &lo, &hi);
+  CHECK(f.paths == 2);
+  CHECK(lo == double(one_down) - 1.0);  // x - 1 on the floor-1 path: the path keeps all of x
+  CHECK(hi == double(one_up));          // x - 0 on the floor-0 path
+}
+
+TEST_CASE("bound: an int conversion across three integers is lost, not guessed", "[bound]") {
+  double lo = 0, hi = 0;
+  const Interval x = Interval::hull(0.5, 3.5);
+  const Enclosure e = enclose(
+      1, [&](Interval* out) { out[0] = Interval(int(x)); }, &lo, &hi);
+  CHECK(e.lost);
+  CHECK(std::isinf(lo));
+  CHECK(std::isinf(hi));
+}
+
+TEST_CASE("bound: the envelope of a mirror holds its float and double results", "[bound]") {
+  // The float mirror is one conforming implementation (correctly rounded arithmetic, libm within
+  // an ULP); the double mirror is the exact value to 1e-16. Both must lie inside, sample by sample.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int i = 0; i < 20000; ++i) {
+    const float e0 = float(u(rng)), x = float(u(rng)), px = float(u(rng) * 10), py = float(u(rng) * 10),
+                pz = float(u(rng) * 10);
+    const float e1 = e0 + std::fabs(float(u(rng)));
+    double lo = 0, hi = 0;
+    enclose(
+        1, [&](Interval* out) { out[0] = criminowl::safesmoothstep(Interval(e0), Interval(e1), Interval(x)); }, &lo,
+        &hi);
+    INFO("safesmoothstep(" << e0 << ", " << e1 << ", " << x << ")");
+    REQUIRE(lo <= double(criminowl::safesmoothstep(e0, e1, x)));
+    REQUIRE(hi >= double(criminowl::safesmoothstep(e0, e1, x)));
+    REQUIRE(lo <= criminowl::safesmoothstep(double(e0), double(e1), double(x)));
+    REQUIRE(hi >= criminowl::safesmoothstep(double(e0), double(e1), double(x)));
+
+    const glm::vec3 p(px, py, pz);
+    enclose(
+        1,
+        [&](Interval* out) {
+          out[0] = criminowl::fbm(glm::vec<3, Interval>(p), Interval(5.0f), Interval(2.0f), Interval(0.5f));
+        },
+        &lo, &hi);
+    const double f32 = criminowl::fbm(p, 5.0f, 2.0f, 0.5f), f64 = criminowl::fbm(glm::dvec3(p), 5.0, 2.0, 0.5);
+    INFO("fbm at " << px << ", " << py << ", " << pz);
+    REQUIRE(lo <= f32);
+    REQUIRE(hi >= f32);
+    REQUIRE(lo <= f64);
+    REQUIRE(hi >= f64);
+  }
+}
