@@ -131,6 +131,15 @@ py::dict row_dict(const h::CheckRow& row) {
   d["over_tolerance"] = s.over_tolerance;
   d["tolerance"] = row.tolerance;
   d["pass"] = s.pass;
+  // The derived envelope's figures (tolerance "derived"), None otherwise.
+  d["derived_max_width"] = number_or_none(s.derived, s.derived_max_width);
+  d["derived_median_width"] = number_or_none(s.derived, s.derived_median_width);
+  d["derived_max_width_ulp"] = number_or_none(s.derived, s.derived_max_width_ulp);
+  d["derived_median_width_ulp"] = number_or_none(s.derived, s.derived_median_width_ulp);
+  d["tightness"] = number_or_none(h::derived_tightness(s) >= 0, h::derived_tightness(s));
+  d["undecided"] = s.derived ? py::object(py::int_(s.undecided)) : py::none();
+  d["outside_envelope"] = s.derived ? py::object(py::int_(s.outside_envelope)) : py::none();
+  d["ill_conditioned"] = s.derived ? py::object(py::int_(s.ill_conditioned)) : py::none();
   d["worst_index"] = worst ? py::object(py::int_(*s.worst)) : py::none();
   d["worst_reason"] = worst ? py::object(py::str(s.worst_reason)) : py::none();
   d["worst_input"] = worst ? py::object(py::str(row.worst_input)) : py::none();
@@ -339,7 +348,10 @@ samples, seed  the generated samples (without expected only)
 Returns a list of dicts, one per function and backend: function, backend, reference ("cpu64" or
 "expected"), samples, checked, max_ulp, mean_ulp, max_abs, max_rel, max_ulp_nonzero (max_ulp
 where |reference| >= 2^-20), max_tolerance_ratio (the error over the tolerance: <= 1 passes),
-max_abs_vs_cpu32 (None unless measured), nan, inf, out_of_range, over_tolerance, tolerance (text), pass (bool), worst_index
+max_abs_vs_cpu32 (None unless measured), nan, inf, out_of_range, over_tolerance, tolerance (text), pass (bool),
+derived_max_width, derived_median_width, derived_max_width_ulp, derived_median_width_ulp, tightness,
+undecided, outside_envelope, ill_conditioned (with tolerance="derived": the GLSL precision envelope's
+figures, docs/derived.md; None otherwise), worst_index
 (the worst sample's row, or None), worst_reason, worst_input, worst_value, worst_reference (None
 when there is no worst sample), seconds.
 Raises ValueError (bad tolerance text, unknown function or backend, missing or unknown columns,

@@ -66,8 +66,9 @@ void add_options(CLI::App& app, Args& args) {
       ->capture_default_str()
       ->check(kUnsigned);
   app.add_option("--seed", args.seed, "Seed of the random samples")->capture_default_str()->check(kUnsigned);
-  app.add_option("--tolerance", args.tolerance,
-                 "Hold every function to this tolerance instead of its own: ulp:N, abs:X, rel:X, joined by commas");
+  app.add_option(
+      "--tolerance", args.tolerance,
+      "Hold every function to this tolerance instead of its own: ulp:N, abs:X, rel:X or derived, joined by commas");
   app.add_option("--csv", args.csv, "Also write the table as CSV to this file (- is stdout)");
   app.add_flag("--list", args.list, "List the registered functions: name, inputs, outputs, GLSL file, tolerance");
   app.footer("Exit codes: 0 every check passed, 1 a check failed its tolerance, 2 bad usage or an error.\n");

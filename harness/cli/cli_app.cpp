@@ -78,8 +78,8 @@ CLI::App* add_check_command(CLI::App& app, CheckArgs& check_args) {
                     "A CSV of inputs and expected outputs (out or out.x, ...), computed by your reference: "
                     "compare with it instead of cpu64");
   check->add_option("--tolerance,-t", check_args.tolerance,
-                    "ulp:N, abs:X or rel:X, or several joined by commas (a sample passes when one holds); "
-                    "overrides the function's own");
+                    "ulp:N, abs:X, rel:X or derived (inside the GLSL precision envelope that the mirror derives), "
+                    "or several joined by commas (a sample passes when one holds); overrides the function's own");
   check->add_flag("--differential", check_args.differential,
                   "Compare the GL and Vulkan paths with each other (gl or gl-frag against vk, default: those "
                   "backends), list the inputs where they disagree beyond the tolerance, and exit 1 when any does");

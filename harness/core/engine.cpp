@@ -588,7 +588,9 @@ ErrorStats compare_derived(const FunctionSpec& spec, const InputSet& inputs, con
       // any relative measure, shrinks to nothing).
       const double relative = width == 0 ? 0 : width / std::max(std::fabs(r), kUlpZeroThreshold);
       worst_relative = std::max(worst_relative, relative);
-      if (!checked || (envelope.flags[i] & Envelope::kLost)) continue;
+      // The widths measure precision: at an undecided sample the envelope hulls both sides of a
+      // discontinuity (its width is the jump), and a lost one is [-inf, inf]; both are counted apart.
+      if (!checked || envelope.flags[i] != 0) continue;
       widths.push_back(width);
       if (width > widest) {
         widest = width;
@@ -924,15 +926,21 @@ std::string format_table(const std::vector<CheckRow>& rows) {
   std::ostringstream out;
   out << format_columns(head, cells);
   if (derived)
-    out << "  env: the GLSL precision envelope's width hi - lo (max and median; ULP at the cpu64 value); tightness: "
-           "its max over the max abs error; ULP where |cpu64| >= 2^-20; undecided: samples that straddle a comparison "
-           "or floor\n";
+    out << "  env: the GLSL precision envelope's width hi - lo over the decided samples (max and median; ULP at the "
+           "cpu64 value, where |cpu64| >= 2^-20); tightness: its max over the max abs error; undecided: samples that "
+           "straddle a comparison or floor (their envelope hulls both sides)\n";
   for (const auto& r : rows) {
     if (r.stats.pass || !r.stats.worst) continue;
     out << "  " << r.function << " on " << backend_name(r.backend) << ": " << r.stats.worst_reason << " at sample "
         << *r.stats.worst << " [" << r.worst_input << "], got " << number(r.stats.worst_value, 9) << ", "
         << (r.reference.empty() ? "cpu64" : r.reference) << " " << number(r.stats.worst_reference, 9) << "\n";
   }
+  // Where the envelope is loosest against the observed error, its widest decided sample.
+  for (const auto& r : rows)
+    if (r.stats.derived && derived_tightness(r.stats) > kLooseTightness && !r.stats.derived_widest_input.empty())
+      out << "  " << r.function << " on " << backend_name(r.backend) << ": tightness "
+          << number(derived_tightness(r.stats)) << ", widest envelope (" << number(r.stats.derived_max_width) << ") at "
+          << r.stats.derived_widest_input << "\n";
   // The ill-conditioned samples, once per function (every backend shares the envelope).
   std::string last;
   for (const auto& r : rows) {

@@ -147,10 +147,10 @@ struct ErrorStats {
   size_t past_half_range = 0;
   // The derived envelope (filled when the tolerance is Tolerance::derived(), on the float
   // backends; `derived` says whether it was). Widths are hi - lo over the checked result
-  // components, absolute and in float ULP at the cpu64 value (where |cpu64| >= kUlpZeroThreshold,
-  // as max_ulp_nonzero); `undecided` counts the samples
-  // whose envelope hulls the outcomes of straddled decisions, `lost` those it could not follow
-  // (held to nothing: [-inf, inf]); `outside_envelope` the checked components outside.
+  // components of the decided samples (neither undecided nor lost), absolute and in float ULP at the cpu64 value (where
+  // |cpu64| >= kUlpZeroThreshold, as max_ulp_nonzero); `undecided` counts the samples whose envelope hulls the outcomes
+  // of straddled decisions, `lost` those it could not follow (held to nothing: [-inf, inf]); `outside_envelope` the
+  // checked components outside.
   bool derived = false;
   double derived_max_width = 0, derived_median_width = 0;
   double derived_max_width_ulp = 0, derived_median_width_ulp = 0;
@@ -258,6 +258,9 @@ std::vector<CheckRow> compare_expected(const FunctionSpec& spec, const InputSet&
 // The derived envelope's max width over the max abs error (how much room the GLSL rules leave
 // beyond what this backend used); -1 when not derived or the error is 0.
 double derived_tightness(const ErrorStats& s);
+// Past this tightness the table names the widest envelope's input: the goal is 10, room
+// for a conforming implementation ten times the error this backend made.
+constexpr double kLooseTightness = 10;
 
 // The accuracy table as text (aligned columns) and as CSV.
 std::string format_table(const std::vector<CheckRow>& rows);

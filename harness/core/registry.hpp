@@ -79,7 +79,7 @@ struct Domain {
 // is not used (except that an exact result always passes).
 //
 // Tolerance::derived() sets no number: a result passes when it lies inside the envelope that the
-// mirror on criminowl::bound::Interval derives from the GLSL 4.60 precision rules for the same
+// mirror on criminowl::bound::Derived derives from the GLSL 4.60 precision rules for the same
 // float inputs (criminowl/bound.hpp); outside, no conforming implementation could have returned
 // it. Combined with bounds ("derived,abs:1e-6"), a sample passes when it is inside or within one.
 struct Tolerance {
@@ -124,7 +124,7 @@ using Cpu64Fn = std::function<void(const double* in, double* out)>;
 // The mirror in half (criminowl::half): floats in, each rounded to half first, and the half results
 // out as floats (exact).
 using Cpu16Fn = std::function<void(const float* in, float* out)>;
-// The mirror on criminowl::bound::Interval (criminowl/bound.hpp): the exact float inputs in, and
+// The mirror on criminowl::bound::Derived (criminowl/bound.hpp): the exact float inputs in, and
 // for each result component the envelope [lo, hi] of what a conforming GLSL implementation may
 // return; the enclosure says whether a decision straddled (the sample is "undecided").
 using CpuBoundFn = std::function<bound::Enclosure(const double* in, double* lo, double* hi)>;
@@ -282,8 +282,7 @@ E load_scalar(S value) {
 
 template <class V, class S>
 V load(const S* in, int& at) {
-  if constexpr (std::is_arithmetic_v<V> || std::is_same_v<V, criminowl::half> ||
-                std::is_same_v<V, criminowl::bound::Interval>) {
+  if constexpr (std::is_arithmetic_v<V> || std::is_same_v<V, criminowl::half> || criminowl::kIsBound<V>) {
     return load_scalar<V>(in[at++]);
   } else {
     V v;
@@ -313,8 +312,8 @@ auto make_evaluator_on(F f) {
 }
 
 template <class V>
-void store_bounds(const V& v, bound::Interval* out) {
-  if constexpr (std::is_same_v<V, bound::Interval>) {
+void store_bounds(const V& v, bound::Derived* out) {
+  if constexpr (std::is_same_v<V, bound::Derived>) {
     out[0] = v;
   } else {
     for (int i = 0; i < V::length(); ++i) out[i] = v[i];
@@ -324,9 +323,9 @@ void store_bounds(const V& v, bound::Interval* out) {
 // The mirror on Interval: every path of its straddling decisions, hulled (bound::enclose).
 template <class R, class... A, class F>
 auto make_bound_evaluator(F f) {
-  using I = bound::Interval;
+  using I = bound::Derived;
   return [f](const double* in, double* lo, double* hi) {
-    return bound::enclose(
+    return bound::enclose<I>(
         glsl_traits<R>::n,
         [&](I* out) {
           int at = 0;

@@ -63,7 +63,7 @@ void register_ibl(Registry& registry) {
   radical.cpu64 = [](const double* in, double* out) { out[0] = criminowl::radicalInverse<double>(int(in[0])); };
   radical.cpu16 = [](const float* in, float* out) { out[0] = criminowl::radicalInverse<criminowl::half>(int(in[0])); };
   radical.cpu_bound = detail::make_bound_evaluator<float, int>(
-      [](int i) { return criminowl::radicalInverse<criminowl::bound::Interval>(i); });
+      [](int i) { return criminowl::radicalInverse<criminowl::bound::Derived>(i); });
   registry.add(std::move(radical));
 
   FunctionSpec points =
@@ -100,7 +100,7 @@ void register_ibl(Registry& registry) {
     out[1] = p.y;
   };
   points.cpu_bound = detail::make_bound_evaluator<glm::vec2, int, int>(
-      [](int i, int n) { return criminowl::hammersley<criminowl::bound::Interval>(i, n); });
+      [](int i, int n) { return criminowl::hammersley<criminowl::bound::Derived>(i, n); });
   registry.add(std::move(points));
 
   registry.add(

@@ -475,9 +475,16 @@ inline Interval acos(const Interval& x) { return atan(sqrt(Interval(1.0) - x * x
 // A value keeps at most kAffineTerms symbols; smaller ones are folded into a new one. Every
 // Affine also carries the plain Interval of the same operations, and its range is the
 // intersection of the two: never looser than Interval, and every decision is taken on it.
-constexpr int kAffineTerms = 10;
+constexpr int kAffineTerms = 24;
 inline thread_local uint32_t tls_symbol = 0;
 
+// Trivial (GLM's vectors hold their components in unions), so a default Affine is uninitialised,
+// as a float is, and a copy copies the whole arrays. Only the first n_ terms are ever read, which
+// GCC's -Wmaybe-uninitialized cannot see through the copies.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 class Affine {
  public:
   Affine() = default;
@@ -500,9 +507,14 @@ class Affine {
   explicit operator unsigned() const { return unsigned(range_); }
 
   Affine operator-() const {
-    Affine r = *this;
+    Affine r;
     r.c_ = -c_;
-    for (int i = 0; i < n_; ++i) r.a_[i] = -a_[i];
+    r.n_ = n_;
+    r.affine_ = affine_;
+    for (int i = 0; i < n_; ++i) {
+      r.id_[i] = id_[i];
+      r.a_[i] = -a_[i];
+    }
     r.range_ = -range_;
     return r;
   }
@@ -775,6 +787,10 @@ inline Affine atan(const Affine& x) { return Affine(atan(x.range())); }
 inline Affine asin(const Affine& x) { return atan(x, sqrt(Affine(1.0) - x * x)); }
 inline Affine acos(const Affine& x) { return atan(sqrt(Affine(1.0) - x * x), x); }
 
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+
 // ---- enclose: every path's result, hulled ------------------------------------------------------
 
 struct Enclosure {
@@ -834,6 +850,11 @@ Enclosure enclose(int n, Run&& run, double* lo, double* hi) {
   return result;
 }
 
+}  // namespace criminowl::bound
+
+namespace criminowl::bound {
+// The form criminowl's harness derives envelopes with (Tolerance::derived()).
+using Derived = Affine;
 }  // namespace criminowl::bound
 
 namespace criminowl {

@@ -15,9 +15,10 @@ using namespace criminowl::harness;
 
 namespace {
 
-// Samples per function: enough that every function meets its domain's corners and the extremes,
-// few enough that the whole library runs in seconds.
-constexpr size_t kSamples = 20000;
+// Random samples per function (with a grid over the domain's corners, and the extremes): enough
+// to meet each function's regions, few enough that the library's affine envelopes (hundreds of
+// operations each for the noise and the wood) take seconds, and a minute under the sanitizers.
+constexpr size_t kSamples = 4000;
 
 std::vector<FunctionSpec> library_with_derived() {
   std::vector<FunctionSpec> specs;
@@ -94,6 +95,7 @@ TEST_CASE("derived: the whole library passes on gl and gl-frag", "[harness][deri
   GpuRunner gpu(shared_headless_context(), library);
   CheckOptions options;
   options.inputs.random = kSamples;
+  options.inputs.grid = 512;
   options.backends = {Backend::Gl, Backend::GlFrag};
   const auto rows = check(functions, options, &gpu);
   REQUIRE(rows.size() == 2 * specs.size());

@@ -11,6 +11,11 @@
 
 using namespace criminowl::harness;
 
+namespace {
+// How far off the wrong mirror of the last test is (a namespace constant: a generic lambda uses it).
+constexpr double kWrongMirrorBias = 1e-3;
+}  // namespace
+
 TEST_CASE("user function: the README example passes on every backend", "[harness][user][gpu]") {
   // --- README example begins ---
   Registry registry;
@@ -36,6 +41,9 @@ TEST_CASE("user function: a mirror that disagrees with its GLSL fails the check"
   // must see it on both GPU backends, and cpu32 (same wrong mirror in float) must still agree.
   constexpr double kBias = 1e-3;  // 100 times the tolerance of 1e-5
   FunctionSpec wrong = vignette_spec();
+  // A hand tolerance: the example's own, Tolerance::derived(), judges by the envelope of the
+  // mirror on the bound type, which this wrong cpu64 leaves alone (the next test changes both).
+  wrong.error_tolerance = Tolerance::absolute(1e-5, "the vignette's hand tolerance");
   wrong.cpu64 = [](const double* in, double* out) {
     const double v = user::vignette(glm::dvec2(in[0], in[1]), in[2], in[3]);
     out[0] = v > 0 && v < 1 ? v - kBias : v;
@@ -55,5 +63,36 @@ TEST_CASE("user function: a mirror that disagrees with its GLSL fails the check"
     CHECK(row.stats.over_tolerance > 0);
     CHECK(row.stats.max_abs == Approx(kBias).epsilon(0.01));
     CHECK(row.worst_input.find("uv.x=") != std::string::npos);
+  }
+}
+
+TEST_CASE("user function: a mirror that disagrees with its GLSL falls outside the derived envelope",
+          "[harness][user][gpu]") {
+  // The whole mirror off by 1e-3 where the vignette is partly open, on every scalar it is
+  // instantiated for: the envelope derived from it no longer holds the GPU's results.
+  FunctionSpec wrong =
+      define<float(glm::vec2, float, float)>("vignette", "user/vignette.glsl", {"uv", "radius", "softness"},
+                                             [](auto uv, auto radius, auto softness) {
+                                               using T = decltype(radius);
+                                               const T v = user::vignette(uv, radius, softness);
+                                               return v > T(0) && v < T(1) ? v - T(kWrongMirrorBias) : v;
+                                             })
+          .domain({{0, 1}, {0, 1}, {0.3, 0.7}, {0.05, 0.5}})
+          .generic_extremes(false)
+          .tolerance(Tolerance::derived());
+  Registry registry;
+  registry.add(wrong);
+  ShaderLibrary library;
+  library.add_directory(CRIMINOWL_SOURCE_DIR "/examples/downstream/glsl");
+  GpuRunner gpu(shared_headless_context(), library);
+  CheckOptions options;
+  options.inputs.random = 20000;
+  options.backends = {Backend::Gl, Backend::GlFrag};
+  const auto rows = check(registry.all(), options, &gpu);
+  for (const auto& row : rows) {
+    INFO(format_table(rows));
+    CHECK_FALSE(row.stats.pass);
+    CHECK(row.stats.outside_envelope > 0);
+    CHECK(row.stats.worst_reason.find("outside the GLSL precision envelope") != std::string::npos);
   }
 }

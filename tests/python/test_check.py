@@ -7,7 +7,9 @@ import criminowl
 
 ROW_KEYS = {"function", "backend", "reference", "samples", "checked", "max_ulp", "mean_ulp", "max_abs", "max_rel",
             "max_ulp_nonzero", "max_tolerance_ratio",
-            "max_abs_vs_cpu32", "nan", "inf", "out_of_range", "over_tolerance", "tolerance", "pass", "worst_index",
+            "max_abs_vs_cpu32", "nan", "inf", "out_of_range", "over_tolerance", "tolerance", "pass",
+            "derived_max_width", "derived_median_width", "derived_max_width_ulp", "derived_median_width_ulp",
+            "tightness", "undecided", "outside_envelope", "ill_conditioned", "worst_index",
             "worst_reason", "worst_input", "worst_value", "worst_reference", "seconds"}
 # What ring.glsl is held to: safelength's 4 ULP at |p| < 8 and the subtraction's rounding are
 # below 2e-6 (test_user_source.py derives the bound).
@@ -120,3 +122,18 @@ def test_the_modes_refuse_what_they_cannot_do(data, rng):
         criminowl.check("safelength", backends=["metal"], samples=10)
     with pytest.raises(ValueError, match='unknown function "nope"'):
         criminowl.check("nope", samples=10)
+
+
+def test_a_library_function_against_its_derived_envelope():
+    rows = criminowl.check("smoothpulse", samples=2000, backends=["cpu32", "gl"], tolerance="derived")
+    assert [row["backend"] for row in rows] == ["cpu32", "gl"]
+    for row in rows:
+        assert row["tolerance"] == "derived"
+        assert row["pass"] and row["outside_envelope"] == 0
+        # the envelope of a few roundings of values in [0, 1]: wider than nothing, narrower than 1e-5
+        assert 0 < row["derived_max_width"] < 1e-5
+        assert row["derived_median_width"] <= row["derived_max_width"]
+        assert row["undecided"] >= 0 and row["ill_conditioned"] >= 0
+    # without it, the derived figures are None
+    plain = criminowl.check("smoothpulse", samples=500, backends=["cpu32"])[0]
+    assert plain["tightness"] is None and plain["derived_max_width"] is None

@@ -1,5 +1,6 @@
 // Registering the user's function once: its signature in GLSL terms, the GLSL file, the argument
-// names, one generic lambda for the float and double mirrors, the domain and the tolerance.
+// names, one generic lambda for the mirrors (float, double, half, and the bound type that derives
+// the tolerance from the GLSL precision rules), the domain and the tolerance.
 #pragma once
 
 #include <criminowl/harness.hpp>
@@ -14,6 +15,5 @@ inline criminowl::harness::FunctionSpec vignette_spec() {
       .domain({{0, 1}, {0, 1}, {0.3, 0.7}, {0.05, 0.5}})  // one range per component
       .generic_extremes(false)  // softness 0 makes GLSL's smoothstep undefined: outside the domain
       .result_range(0, 1)
-      .tolerance(
-          Tolerance::absolute(1e-5, "length: 2.5 ULP of r <= 0.71, times smoothstep's slope 1.5/softness <= 30"));
+      .tolerance(Tolerance::derived());  // the GLSL precision rules' envelope, derived from the mirror
 }
