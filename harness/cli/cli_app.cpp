@@ -80,6 +80,12 @@ CLI::App* add_check_command(CLI::App& app, CheckArgs& check_args) {
   check->add_option("--tolerance,-t", check_args.tolerance,
                     "ulp:N, abs:X, rel:X or derived (inside the GLSL precision envelope that the mirror derives), "
                     "or several joined by commas (a sample passes when one holds); overrides the function's own");
+  check
+      ->add_option("--search", check_args.search,
+                   "After the check, hill-climb N evaluations per function and backend for the largest error "
+                   "against cpu64, and N for the widest derived envelope, and compare each with N random samples; "
+                   "a worst case found beyond the tolerance fails the check")
+      ->check(CLI::PositiveNumber);
   check->add_flag("--differential", check_args.differential,
                   "Compare the GL and Vulkan paths with each other (gl or gl-frag against vk, default: those "
                   "backends), list the inputs where they disagree beyond the tolerance, and exit 1 when any does");

@@ -15,6 +15,7 @@
 #include "harness/io/csv.hpp"
 #include "harness/core/engine.hpp"
 #include "harness/core/precision.hpp"
+#include "harness/core/search.hpp"
 #include "harness/core/gl_context.hpp"
 #include "harness/core/registry.hpp"
 #include "harness/core/shader.hpp"
@@ -261,6 +262,44 @@ int check_expected(const CheckArgs& args, std::vector<h::Backend> backends, std:
 
 }  // namespace
 
+namespace {
+// --search: for each function, the worst error on each float backend but cpu64, and the widest
+// derived envelope; each worst case found is then judged as one sample by the function's
+// tolerance. False when one fails it.
+bool search_worst(const std::vector<const h::FunctionSpec*>& functions, const h::CheckOptions& options,
+                  const CheckArgs& args, h::GpuRunner* gpu, std::ostream& out) {
+  h::SearchOptions search;
+  search.budget = args.search;
+  search.seed = args.seed;
+  bool pass = true;
+  out << "\nworst-case search (" << args.search
+      << " evaluations each: random sampling against a hill climb of 1-16 ULP moves from its worst draws)\n";
+  for (const h::FunctionSpec* spec : functions) {
+    std::vector<h::SearchFinding> findings;
+    for (h::Backend backend : options.backends) {
+      if (backend == h::Backend::Cpu64 || h::backend_is_half(backend)) continue;
+      findings.push_back(h::search_error(*spec, backend, gpu, search));
+      // The worst case as one sample, judged as the check judges.
+      h::InputSet one;
+      one.components = spec->input_components();
+      one.add(findings.back().found_sample.data(), h::SampleKind::Random);
+      const auto value = h::evaluate(*spec, backend, one, gpu);
+      const auto reference = h::evaluate(*spec, h::Backend::Cpu64, one, nullptr);
+      const h::ErrorStats s = spec->error_tolerance.envelope
+                                  ? h::compare_derived(*spec, one, value, reference, h::derive_envelope(*spec, one))
+                                  : h::compare(*spec, one, value, reference);
+      out << h::format_search({findings.back()});
+      if (!s.pass) {
+        out << "    FAIL: " << s.worst_reason << " (tolerance " << spec->error_tolerance.describe() << ")\n";
+        pass = false;
+      }
+    }
+    if (spec->cpu_bound) out << h::format_search({h::search_width(*spec, search)});
+  }
+  return pass;
+}
+}  // namespace
+
 int check(const CheckArgs& args, std::ostream& out) {
   std::vector<h::Backend> backends;
   for (const auto& name : args.backends) {
@@ -272,6 +311,8 @@ int check(const CheckArgs& args, std::ostream& out) {
   if (!args.source.file.empty())
     throw UsageError("--source " + args.source.file +
                      " needs --expected CSV: a function read from its GLSL has no C++ mirror to compare with");
+  if (args.search > 0 && args.differential)
+    throw UsageError("--search looks for the worst error against cpu64: not with --differential");
 
   // With --tolerance, each function is checked against that tolerance instead of its own.
   std::vector<h::FunctionSpec> overridden;
@@ -314,6 +355,7 @@ int check(const CheckArgs& args, std::ostream& out) {
 
   std::vector<h::CheckRow> rows;
   std::vector<h::DifferentialRow> differential;
+  bool search_failed = false;
   if (any_gpu(options.backends)) {
     const h::ShaderLibrary library;
     const auto gpu = make_gpu(options.backends, library, out);  // the devices, named before the long run
@@ -322,15 +364,18 @@ int check(const CheckArgs& args, std::ostream& out) {
     out << h::format_differential(differential, args.differential);
     // Where float coordinates stop being usable, for the functions of a position (the noise).
     out << h::format_magnitude_sweeps(functions, options.backends, gpu.get(), args.seed);
+    if (args.search > 0) search_failed = !search_worst(functions, options, args, gpu.get(), out);
   } else {
     rows = h::check(functions, options, nullptr);
     out << h::format_table(rows);
+    if (args.search > 0) search_failed = !search_worst(functions, options, args, nullptr, out);
   }
   if (csv) {
     csv->stream() << h::format_csv(rows);
     csv->commit();
   }
-  bool pass = std::all_of(rows.begin(), rows.end(), [](const h::CheckRow& row) { return row.stats.pass; });
+  bool pass =
+      !search_failed && std::all_of(rows.begin(), rows.end(), [](const h::CheckRow& row) { return row.stats.pass; });
   if (args.differential)
     pass = pass && std::all_of(differential.begin(), differential.end(),
                                [](const h::DifferentialRow& row) { return row.beyond_tolerance == 0; });

@@ -51,6 +51,7 @@ struct CheckArgs {
   std::string csv;                    // no CSV when empty
   std::string expected;               // a CSV of inputs and expected outputs: the reference
   std::string tolerance;              // "ulp:N,abs:X,rel:X": overrides the registered one
+  size_t search = 0;                  // --search N: hill-climb N evaluations for the worst cases (0: none)
   SourceArgs source;
 };
 

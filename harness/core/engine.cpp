@@ -136,6 +136,11 @@ std::string component_label(const FunctionSpec& spec, int k) { return spec.input
 
 }  // namespace
 
+void finish_sample(const FunctionSpec& spec, double* v) {
+  if (spec.input_domain.canonicalize) spec.input_domain.canonicalize(v);
+  round_to_kinds(v, spec.input_kinds());
+}
+
 InputSet make_inputs(const FunctionSpec& spec, const InputOptions& options) {
   const int n = spec.input_components();
   const auto kinds = spec.input_kinds();

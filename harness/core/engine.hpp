@@ -71,6 +71,10 @@ struct InputOptions {
 // Rounds every float component to float and every int component to an integer.
 InputSet make_inputs(const FunctionSpec& spec, const InputOptions& options);
 
+// What make_inputs does to a random draw from the domain's ranges: the domain's canonicalize,
+// then each component rounded to its kind. `v` holds input_components() values.
+void finish_sample(const FunctionSpec& spec, double* v);
+
 // The same samples with every float component rounded to half (ties to even; past 65504, infinite):
 // what the half backends compute on.
 InputSet half_inputs(const FunctionSpec& spec, const InputSet& inputs);

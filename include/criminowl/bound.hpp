@@ -625,17 +625,29 @@ class Affine {
       }
     }
     fresh += (slack + std::fabs(alpha * x.c_) + (y ? std::fabs(beta * y->c_) : 0.0)) * 0x1p-51;
-    // Fold the smallest terms into the fresh one until they fit (keeping one slot for it).
-    while (n > kAffineTerms - 1) {
-      int k = 0;
-      for (int m = 1; m < n; ++m)
-        if (std::fabs(coefs[m]) < std::fabs(coefs[k])) k = m;
-      fresh += std::fabs(coefs[k]);
-      for (int m = k; m + 1 < n; ++m) {
-        ids[m] = ids[m + 1];
-        coefs[m] = coefs[m + 1];
+    // Fold the smallest terms into the fresh one until they fit (keeping one slot for it): the
+    // drop-th smallest magnitude by selection, then one pass.
+    if (n > kAffineTerms - 1) {
+      const int drop = n - (kAffineTerms - 1);
+      double mags[2 * kAffineTerms];
+      for (int m = 0; m < n; ++m) mags[m] = std::fabs(coefs[m]);
+      std::nth_element(mags, mags + (drop - 1), mags + n);
+      const double threshold = mags[drop - 1];
+      int below = 0;
+      for (int m = 0; m < n; ++m) below += std::fabs(coefs[m]) < threshold;
+      int ties = drop - below;  // terms equal to the threshold that go too
+      int kept = 0;
+      for (int m = 0; m < n; ++m) {
+        const double a = std::fabs(coefs[m]);
+        if (a < threshold || (a == threshold && ties-- > 0)) {
+          fresh += a;
+        } else {
+          ids[kept] = ids[m];
+          coefs[kept] = coefs[m];
+          ++kept;
+        }
       }
-      --n;
+      n = kept;
     }
     for (int m = 0; m < n; ++m) r.push(ids[m], coefs[m]);
     double rad = r.radius() + fresh;
