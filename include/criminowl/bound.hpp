@@ -292,13 +292,18 @@ class Interval {
 namespace detail {
 
 // The exact image [lo, hi] of a function computed in double (within kDoubleSlack), widened by
-// `ulps` of float's spacing at the interval's largest magnitude and by `absolute`, then to floats.
+// `ulps` of float's spacing and by `absolute`, then to floats. The spacing is each end's own: a
+// value v inside is off by at most ulps ulp(v), and v - ulps ulp(v) is smallest at the low end, or
+// just past it where the end is a few ULP below a power of 2 (so the spacing is taken at
+// lo (1 + ulps 2^-22)); the same at the high end.
 inline Interval allow(double lo, double hi, double ulps, double absolute = 0) {
   if (std::isnan(lo) || std::isnan(hi)) return Interval::everything();
-  const double spacing = ulps > 0 ? float_ulp(std::max(std::fabs(lo), std::fabs(hi))) * ulps : 0;
+  const double reach = 1 + ulps * 0x1p-22;
+  const double low_spacing = ulps > 0 ? float_ulp(lo >= 0 ? lo * reach : lo) * ulps : 0;
+  const double high_spacing = ulps > 0 ? float_ulp(hi <= 0 ? hi * reach : hi) * ulps : 0;
   // An infinite end stays as it is (inf - inf would be NaN).
-  const double l = std::isinf(lo) ? lo : lo - spacing - absolute - std::fabs(lo) * kDoubleSlack;
-  const double h = std::isinf(hi) ? hi : hi + spacing + absolute + std::fabs(hi) * kDoubleSlack;
+  const double l = std::isinf(lo) ? lo : lo - low_spacing - absolute - std::fabs(lo) * kDoubleSlack;
+  const double h = std::isinf(hi) ? hi : hi + high_spacing + absolute + std::fabs(hi) * kDoubleSlack;
   // Every conforming result is a float within the allowance: the smallest float >= l, the largest <= h.
   return Interval::hull(float_up(l), float_down(h));
 }
@@ -415,7 +420,16 @@ inline Interval log2(const Interval& x) {
 inline Interval log(const Interval& x) {
   return detail::log_model(x, [](double v) { return std::log(v); });
 }
-inline Interval pow(const Interval& x, const Interval& y) { return exp2(y * log2(x)); }
+// GLSL defines pow(0, y) for y > 0 (it is 0; undefined only at x < 0, and at x = 0 with y <= 0),
+// and exp2(y log2(0)) = exp2(-inf) is 0: an x reaching 0 gives the hull of 0 and its positive part.
+inline Interval pow(const Interval& x, const Interval& y) {
+  if (x.lo() == 0 && y.lo() > 0) {
+    if (x.hi() == 0) return Interval::raw(0, 0);
+    const Interval positive = exp2(y * log2(Interval::raw(detail::kFltTrueMin, x.hi())));  // no flush back to 0
+    return Interval::raw(0, positive.hi());
+  }
+  return exp2(y * log2(x));
+}
 inline Interval inversesqrt(const Interval& x) {
   if (!(x.lo() >= 0)) return Interval::everything();  // undefined at x < 0
   return detail::allow(1.0 / std::sqrt(x.hi()), x.lo() == 0 ? detail::kInf : 1.0 / std::sqrt(x.lo()), 2.0);
@@ -770,7 +784,10 @@ inline Affine log2(const Affine& x) {
   return detail::log_affine(x, log2(x.range()), 1.0 / std::log(2.0), std::log2(x.mid()));
 }
 inline Affine log(const Affine& x) { return detail::log_affine(x, log(x.range()), 1.0, std::log(x.mid())); }
-inline Affine pow(const Affine& x, const Affine& y) { return exp2(y * log2(x)); }
+inline Affine pow(const Affine& x, const Affine& y) {
+  if (x.lo() <= 0) return Affine(pow(x.range(), y.range()));  // reaching 0: Interval's hull
+  return exp2(y * log2(x));
+}
 inline Affine inversesqrt(const Affine& x) {
   const Interval model = inversesqrt(x.range());
   if (!(x.lo() > 0)) return Affine(model);

@@ -52,8 +52,10 @@ TEST_CASE("bound: division, exp2, log2, inversesqrt and sqrt get the GLSL table'
   CHECK(q.hi() > third + 1.5 * u);
   // exp2(10) = 1024 is exact, but GLSL allows 3 + 2 |x| = 23 ULP.
   const Interval e = criminowl::bound::exp2(Interval(10.0f));
-  CHECK(e.lo() == Approx(1024.0 - 23 * ulp(1023.9f)).margin(1e-9));
-  CHECK(e.hi() == Approx(1024.0 + 23 * ulp(1024.0f)).margin(1e-9));
+  // An ULP at 1024 is 2^-13 above it and 2^-14 below: the envelope takes the larger below too.
+  CHECK(e.lo() >= 1024.0 - 23 * 0x1p-13);
+  CHECK(e.lo() <= 1024.0 - 23 * 0x1p-14);
+  CHECK(e.hi() == 1024.0 + 23 * 0x1p-13);
   // log2 inside [0.5, 2]: 2^-21 absolute, around log2(1.5).
   const Interval l = criminowl::bound::log2(Interval(1.5f));
   CHECK(l.contains(std::log2(1.5)));
@@ -68,6 +70,16 @@ TEST_CASE("bound: division, exp2, log2, inversesqrt and sqrt get the GLSL table'
   CHECK(r.contains(std::sqrt(2.0)));
   CHECK(r.width() > 4 * ulp(1.41f));
   CHECK(r.width() < 12 * ulp(1.41f));
+  // pow(0, y > 0) is 0 (GLSL defines it), and an x reaching 0 reaches 0 at the bottom.
+  CHECK(criminowl::bound::pow(Interval(0.0f), Interval(0.5f)).is_point());
+  CHECK(criminowl::bound::pow(Interval(0.0f), Interval(0.5f)).lo() == 0.0);
+  const Interval p0 = criminowl::bound::pow(Interval::hull(0.0, 0.25), Interval(0.5f));
+  CHECK(p0.lo() == 0.0);
+  CHECK(p0.contains(0.5));
+  // exp2's allowance is taken at the largest |exponent| of the interval, 74.5 (at x = 2^-149):
+  // 152 ULP of 0.5, plus log2's 3 ULP carried through.
+  CHECK(p0.hi() < 0.5 + 160 * 0x1p-24);
+  CHECK(criminowl::bound::pow(Interval(0.0f), Interval(-1.0f)).is_everything());
   // log of 0 and inversesqrt of a negative are undefined: anything.
   CHECK(criminowl::bound::log2(Interval(0.0f)).is_everything());
   CHECK(criminowl::bound::inversesqrt(Interval(-1.0f)).is_everything());
