@@ -409,7 +409,7 @@ struct Judgement {
 double envelope_ratio(double v, double r, double lo, double hi) {
   if (v == r) return 0;
   const double room = v < r ? r - lo : hi - r;
-  const double inside = v >= lo && v <= hi;
+  const bool inside = v >= lo && v <= hi;
   if (room <= 0) return inside ? 1 : INFINITY;
   const double ratio = std::fabs(v - r) / room;
   return inside ? std::min(ratio, 1.0) : std::max(ratio, std::nextafter(1.0, 2.0));
@@ -529,7 +529,7 @@ ErrorStats compare(const FunctionSpec& spec, const InputSet& inputs, const std::
 Envelope derive_envelope(const FunctionSpec& spec, const InputSet& inputs) {
   if (!spec.cpu_bound)
     throw std::invalid_argument(spec.name +
-                                " has no mirror on criminowl::bound::Interval, so its envelope cannot be derived: "
+                                " has no mirror on criminowl::bound::Derived, so its envelope cannot be derived: "
                                 "--tolerance derived needs a C++ mirror registered with define<>");
   const size_t out_n = size_t(spec.output_components());
   Envelope e;

@@ -891,12 +891,10 @@ template <class T>
 inline constexpr bool kIsBound = std::is_same_v<T, bound::Interval> || std::is_same_v<T, bound::Affine>;
 }  // namespace criminowl
 
-// GLM asks numeric_limits whether a type is IEEE floating point; the limits are float's (for both
-// Interval and Affine).
-template <>
-class std::numeric_limits<criminowl::bound::Interval> {
- public:
-  using I = criminowl::bound::Interval;
+namespace criminowl::bound::detail {
+// float's limits in a bound type B: GLM asks numeric_limits whether a type is IEEE floating point.
+template <class B>
+struct FloatLimits {
   static constexpr bool is_specialized = true;
   static constexpr bool is_signed = true;
   static constexpr bool is_integer = false;
@@ -906,36 +904,21 @@ class std::numeric_limits<criminowl::bound::Interval> {
   static constexpr bool is_iec559 = true;
   static constexpr int digits = 24;
   static constexpr int radix = 2;
-  static I epsilon() { return I(0x1p-23); }
-  static I min() { return I(0x1p-126); }
-  static I max() { return I(3.4028234663852886e38); }
-  static I lowest() { return I(-3.4028234663852886e38); }
-  static I infinity() {
-    return I::raw(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
-  }
-  static I quiet_NaN() { return I::everything(); }
+  static B epsilon() { return B(0x1p-23); }
+  static B min() { return B(0x1p-126); }
+  static B max() { return B(kFltMax); }
+  static B lowest() { return B(-kFltMax); }
+  static B infinity() { return B(kInf); }
+  static B quiet_NaN() { return B(Interval::everything()); }  // NaN: anything
 };
+}  // namespace criminowl::bound::detail
 
 template <>
-class std::numeric_limits<criminowl::bound::Affine> {
- public:
-  using I = criminowl::bound::Affine;
-  static constexpr bool is_specialized = true;
-  static constexpr bool is_signed = true;
-  static constexpr bool is_integer = false;
-  static constexpr bool is_exact = false;
-  static constexpr bool has_infinity = true;
-  static constexpr bool has_quiet_NaN = true;
-  static constexpr bool is_iec559 = true;
-  static constexpr int digits = 24;
-  static constexpr int radix = 2;
-  static I epsilon() { return I(0x1p-23); }
-  static I min() { return I(0x1p-126); }
-  static I max() { return I(3.4028234663852886e38); }
-  static I lowest() { return I(-3.4028234663852886e38); }
-  static I infinity() { return I(std::numeric_limits<double>::infinity()); }
-  static I quiet_NaN() { return I(criminowl::bound::Interval::everything()); }
-};
+class std::numeric_limits<criminowl::bound::Interval>
+    : public criminowl::bound::detail::FloatLimits<criminowl::bound::Interval> {};
+template <>
+class std::numeric_limits<criminowl::bound::Affine>
+    : public criminowl::bound::detail::FloatLimits<criminowl::bound::Affine> {};
 
 // GLM on Interval and Affine: the scalar functions above, and each one component-wise on vectors
 // (GLM's own vector functions call its scalar templates by pointer, which would compare and decide

@@ -12,8 +12,22 @@
 using namespace criminowl::harness;
 
 namespace {
-// How far off the wrong mirror of the last test is (a namespace constant: a generic lambda uses it).
+// How far off the wrong mirrors below are where the vignette is partly open: 100 times the hand
+// tolerance of 1e-5 (a namespace constant: a generic lambda uses it).
 constexpr double kWrongMirrorBias = 1e-3;
+
+// `spec` checked on gl and gl-frag with the example's GLSL, 20000 random samples.
+std::vector<CheckRow> check_on_gl_paths(const FunctionSpec& spec) {
+  Registry registry;
+  registry.add(spec);
+  ShaderLibrary library;
+  library.add_directory(CRIMINOWL_SOURCE_DIR "/examples/downstream/glsl");
+  GpuRunner gpu(shared_headless_context(), library);
+  CheckOptions options;
+  options.inputs.random = 20000;
+  options.backends = {Backend::Gl, Backend::GlFrag};
+  return check(registry.all(), options, &gpu);
+}
 }  // namespace
 
 TEST_CASE("user function: the README example passes on every backend", "[harness][user][gpu]") {
@@ -39,29 +53,21 @@ TEST_CASE("user function: the README example passes on every backend", "[harness
 TEST_CASE("user function: a mirror that disagrees with its GLSL fails the check", "[harness][user][gpu]") {
   // The same GLSL with a mirror that is off by 1e-3 where the vignette is partly open: the engine
   // must see it on both GPU backends, and cpu32 (same wrong mirror in float) must still agree.
-  constexpr double kBias = 1e-3;  // 100 times the tolerance of 1e-5
   FunctionSpec wrong = vignette_spec();
   // A hand tolerance: the example's own, Tolerance::derived(), judges by the envelope of the
   // mirror on the bound type, which this wrong cpu64 leaves alone (the next test changes both).
   wrong.error_tolerance = Tolerance::absolute(1e-5, "the vignette's hand tolerance");
   wrong.cpu64 = [](const double* in, double* out) {
     const double v = user::vignette(glm::dvec2(in[0], in[1]), in[2], in[3]);
-    out[0] = v > 0 && v < 1 ? v - kBias : v;
+    out[0] = v > 0 && v < 1 ? v - kWrongMirrorBias : v;
   };
-  Registry registry;
-  registry.add(wrong);
-  ShaderLibrary library;
-  library.add_directory(CRIMINOWL_SOURCE_DIR "/examples/downstream/glsl");
-  GpuRunner gpu(shared_headless_context(), library);
-  CheckOptions options;
-  options.inputs.random = 20000;
-  options.backends = {Backend::Gl, Backend::GlFrag};
-  const auto rows = check(registry.all(), options, &gpu);
+  const auto rows = check_on_gl_paths(wrong);
+  REQUIRE(rows.size() == 2);
   for (const auto& row : rows) {
     INFO(format_table(rows));
     CHECK_FALSE(row.stats.pass);
     CHECK(row.stats.over_tolerance > 0);
-    CHECK(row.stats.max_abs == Approx(kBias).epsilon(0.01));
+    CHECK(row.stats.max_abs == Approx(kWrongMirrorBias).epsilon(0.01));
     CHECK(row.worst_input.find("uv.x=") != std::string::npos);
   }
 }
@@ -80,15 +86,8 @@ TEST_CASE("user function: a mirror that disagrees with its GLSL falls outside th
           .domain({{0, 1}, {0, 1}, {0.3, 0.7}, {0.05, 0.5}})
           .generic_extremes(false)
           .tolerance(Tolerance::derived());
-  Registry registry;
-  registry.add(wrong);
-  ShaderLibrary library;
-  library.add_directory(CRIMINOWL_SOURCE_DIR "/examples/downstream/glsl");
-  GpuRunner gpu(shared_headless_context(), library);
-  CheckOptions options;
-  options.inputs.random = 20000;
-  options.backends = {Backend::Gl, Backend::GlFrag};
-  const auto rows = check(registry.all(), options, &gpu);
+  const auto rows = check_on_gl_paths(wrong);
+  REQUIRE(rows.size() == 2);
   for (const auto& row : rows) {
     INFO(format_table(rows));
     CHECK_FALSE(row.stats.pass);
