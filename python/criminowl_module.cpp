@@ -140,6 +140,14 @@ py::dict row_dict(const h::CheckRow& row) {
   d["undecided"] = s.derived ? py::object(py::int_(s.undecided)) : py::none();
   d["outside_envelope"] = s.derived ? py::object(py::int_(s.outside_envelope)) : py::none();
   d["ill_conditioned"] = s.derived ? py::object(py::int_(s.ill_conditioned)) : py::none();
+  // What makes the widest envelope wide: {allowance class: share of its width}.
+  if (s.derived) {
+    py::dict shares;
+    for (const auto& [name, share] : s.derived_widest_shares) shares[py::str(name)] = share;
+    d["widest_cause"] = shares;
+  } else {
+    d["widest_cause"] = py::none();
+  }
   d["worst_index"] = worst ? py::object(py::int_(*s.worst)) : py::none();
   d["worst_reason"] = worst ? py::object(py::str(s.worst_reason)) : py::none();
   d["worst_input"] = worst ? py::object(py::str(row.worst_input)) : py::none();
@@ -350,7 +358,7 @@ Returns a list of dicts, one per function and backend: function, backend, refere
 where |reference| >= 2^-20), max_tolerance_ratio (the error over the tolerance: <= 1 passes),
 max_abs_vs_cpu32 (None unless measured), nan, inf, out_of_range, over_tolerance, tolerance (text), pass (bool),
 derived_max_width, derived_median_width, derived_max_width_ulp, derived_median_width_ulp, tightness,
-undecided, outside_envelope, ill_conditioned (with tolerance="derived": the GLSL precision envelope's
+undecided, outside_envelope, ill_conditioned, widest_cause (with tolerance="derived": the GLSL precision envelope's
 figures, docs/derived.md; None otherwise), worst_index
 (the worst sample's row, or None), worst_reason, worst_input, worst_value, worst_reference (None
 when there is no worst sample), seconds.

@@ -551,6 +551,38 @@ Envelope derive_envelope(const FunctionSpec& spec, const InputSet& inputs) {
 }
 
 namespace {
+// What makes an envelope wide: its width at sample i, component c, with each allowance class of
+// the model made exact in turn (bound::ExactScope), as the share of the width that goes.
+std::vector<std::pair<std::string, double>> width_shares(const FunctionSpec& spec, const InputSet& inputs, size_t i,
+                                                         size_t c, double width) {
+  std::vector<std::pair<std::string, double>> shares;
+  if (!(width > 0) || !std::isfinite(width)) return shares;
+  const size_t out_n = size_t(spec.output_components());
+  std::vector<double> lo(out_n), hi(out_n);
+  for (unsigned k = 0; k < criminowl::bound::kAllowances; ++k) {
+    const unsigned cls = 1u << k;
+    const criminowl::bound::ExactScope exact(cls);
+    spec.cpu_bound(inputs.sample(i), lo.data(), hi.data());
+    const double without = hi[c] - lo[c];
+    const double share = std::isfinite(without) ? std::clamp(1 - without / width, 0.0, 1.0) : 0.0;
+    if (share > 0) shares.emplace_back(criminowl::bound::allowance_name(cls), share);
+  }
+  std::stable_sort(shares.begin(), shares.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  return shares;
+}
+
+// "sin/cos's assumed 2^-11 92%, rounding of + - * (either direction) 7%": the classes that make
+// at least kCauseShare of the width, or what is left when none alone does.
+constexpr double kCauseShare = 0.05;
+std::string describe_shares(const std::vector<std::pair<std::string, double>>& shares) {
+  std::string text;
+  for (const auto& [name, share] : shares) {
+    if (share < kCauseShare) break;
+    text += (text.empty() ? "" : ", ") + name + " " + std::to_string(int(std::lround(share * 100))) + "%";
+  }
+  return text.empty() ? "no one allowance alone (each under 5% of it)" : text;
+}
+
 std::string describe_sample(const FunctionSpec& spec, const InputSet& inputs, size_t i) {
   std::string text = format_input(spec, inputs.sample(i));
   if (inputs.kinds[i] == SampleKind::Extreme) {
@@ -577,6 +609,7 @@ ErrorStats compare_derived(const FunctionSpec& spec, const InputSet& inputs, con
   std::vector<std::pair<double, size_t>> ill;  // (relative width, sample)
   double widest = -1;
   std::optional<size_t> widest_sample;
+  size_t widest_component = 0;
   for (size_t i = 0; i < inputs.size(); ++i) {
     const bool checked = inputs.kinds[i] != SampleKind::Extreme;
     if (checked) {
@@ -600,6 +633,7 @@ ErrorStats compare_derived(const FunctionSpec& spec, const InputSet& inputs, con
       if (width > widest) {
         widest = width;
         widest_sample = i;
+        widest_component = c;
       }
       if (std::fabs(r) >= kUlpZeroThreshold) widths_ulp.push_back(width / criminowl::bound::detail::float_ulp(r));
     }
@@ -618,9 +652,12 @@ ErrorStats compare_derived(const FunctionSpec& spec, const InputSet& inputs, con
                 number(envelope.hi[i * out_n + c], 6) + "]";
     return values;
   };
-  if (widest_sample)
+  if (widest_sample) {
     s.derived_widest_input =
         describe_sample(spec, inputs, *widest_sample) + " -> envelope " + envelope_of(*widest_sample);
+    s.derived_widest_shares = width_shares(spec, inputs, *widest_sample, widest_component, widest);
+    s.derived_widest_cause = describe_shares(s.derived_widest_shares);
+  }
   max_and_median(widths, s.derived_max_width, s.derived_median_width);
   max_and_median(widths_ulp, s.derived_max_width_ulp, s.derived_median_width_ulp);
   s.ill_conditioned = ill.size();
@@ -634,6 +671,26 @@ ErrorStats compare_derived(const FunctionSpec& spec, const InputSet& inputs, con
                                        number(reference[i * out_n], 6) + ", envelope " + envelope_of(i));
   }
   return s;
+}
+
+double envelope_over_hand(const FunctionSpec& spec, const InputSet& inputs, const std::vector<double>& reference,
+                          const Envelope& envelope, const Tolerance& hand) {
+  if (!hand.has_bounds()) return -1;
+  const size_t out_n = size_t(spec.output_components());
+  double worst = -1;
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    if (inputs.kinds[i] == SampleKind::Extreme || envelope.flags[i] != 0) continue;
+    for (size_t c = 0; c < out_n; ++c) {
+      const size_t at = i * out_n + c;
+      const double r = reference[at];
+      if (!std::isfinite(r)) continue;
+      const double reach = std::max(envelope.hi[at] - r, r - envelope.lo[at]);
+      const double allowed =
+          std::max({hand.ulp * criminowl::bound::detail::float_ulp(r), hand.abs, hand.rel * std::fabs(r)});
+      if (std::isfinite(reach) && allowed > 0) worst = std::max(worst, std::max(reach, 0.0) / allowed);
+    }
+  }
+  return worst;
 }
 
 namespace {
@@ -945,7 +1002,7 @@ std::string format_table(const std::vector<CheckRow>& rows) {
     if (r.stats.derived && derived_tightness(r.stats) > kLooseTightness && !r.stats.derived_widest_input.empty())
       out << "  " << r.function << " on " << backend_name(r.backend) << ": tightness "
           << number(derived_tightness(r.stats)) << ", widest envelope (" << number(r.stats.derived_max_width) << ") at "
-          << r.stats.derived_widest_input << "\n";
+          << r.stats.derived_widest_input << "; of its width, " << r.stats.derived_widest_cause << "\n";
   // The ill-conditioned samples, once per function (every backend shares the envelope).
   std::string last;
   for (const auto& r : rows) {
@@ -966,7 +1023,7 @@ std::string format_csv(const std::vector<CheckRow>& rows) {
   std::ostringstream out;
   out << "function,backend,samples,checked,max_ulp,mean_ulp,max_abs,max_rel,max_abs_vs_cpu32,nan,inf,out_of_range,"
          "over_tolerance,tolerance,pass,seconds,derived_max_width,derived_median_width,derived_max_width_ulp,"
-         "derived_median_width_ulp,tightness,undecided,lost,outside_envelope,ill_conditioned\n";
+         "derived_median_width_ulp,tightness,undecided,lost,outside_envelope,ill_conditioned,widest_cause\n";
   for (const auto& r : rows) {
     const ErrorStats& s = r.stats;
     out << r.function << "," << backend_name(r.backend) << "," << s.samples << "," << s.checked << ","
@@ -978,9 +1035,9 @@ std::string format_csv(const std::vector<CheckRow>& rows) {
       out << "," << number(s.derived_max_width, 9) << "," << number(s.derived_median_width, 9) << ","
           << number(s.derived_max_width_ulp, 9) << "," << number(s.derived_median_width_ulp, 9) << ","
           << (derived_tightness(s) < 0 ? std::string() : number(derived_tightness(s), 6)) << "," << s.undecided << ","
-          << s.lost << "," << s.outside_envelope << "," << s.ill_conditioned;
+          << s.lost << "," << s.outside_envelope << "," << s.ill_conditioned << ",\"" << s.derived_widest_cause << "\"";
     } else {
-      out << ",,,,,,,,,";
+      out << ",,,,,,,,,,";
     }
     out << "\n";
   }

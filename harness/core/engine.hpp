@@ -160,6 +160,11 @@ struct ErrorStats {
   double derived_max_width_ulp = 0, derived_median_width_ulp = 0;
   size_t undecided = 0, lost = 0, outside_envelope = 0;
   std::string derived_widest_input;  // the checked sample of the widest envelope, and the envelope
+  // What makes that envelope wide: each allowance class of the model (bound::Allowance) with the
+  // share of the width that goes when it alone is made exact, largest first (those above 0), and
+  // as one line ("sin/cos's assumed 2^-11 92%, ...").
+  std::vector<std::pair<std::string, double>> derived_widest_shares;
+  std::string derived_widest_cause;
   // Every sample (extremes too) whose envelope is wider than its cpu64 value's magnitude (or than
   // kUlpZeroThreshold, nearer 0): no correct digit is left for a conforming implementation there
   // (ill_conditioned counts them;
@@ -204,6 +209,15 @@ Envelope derive_envelope(const FunctionSpec& spec, const InputSet& inputs);
 // tolerance's own bounds, where it has any), and the derived columns of ErrorStats are filled.
 ErrorStats compare_derived(const FunctionSpec& spec, const InputSet& inputs, const std::vector<double>& out,
                            const std::vector<double>& reference, const Envelope& envelope);
+
+// A hand tolerance against the envelope: the largest, over the checked decided samples, of the
+// envelope's reach from the cpu64 value (the farthest conforming result) over what `hand` allows
+// there (the largest of its ULP, absolute and relative bounds). Above 1, some conforming GPU
+// fails the hand tolerance: it is a claim about the GPUs measured, not about GLSL. Below 1, it
+// admits errors no conforming GPU makes, and could be that factor tighter. -1 where `hand` sets
+// no bound or no sample is decided.
+double envelope_over_hand(const FunctionSpec& spec, const InputSet& inputs, const std::vector<double>& reference,
+                          const Envelope& envelope, const Tolerance& hand);
 
 struct CheckRow {
   std::string function;

@@ -35,8 +35,13 @@
 // of every path's result, and marks the sample "undecided". min, max, clamp and abs are continuous
 // and answer with the hull directly.
 //
-// The float bound (Interval) is plain interval arithmetic; see docs/derived-bounds.md for how it
-// was chosen against a first-order (affine) form.
+// The float bound (Interval) is plain interval arithmetic; Affine (below) is the same model as a
+// first-order error form, and docs/derived.md measures one against the other.
+//
+// Attribution. Each allowance belongs to a class (Allowance); an ExactScope makes the classes it
+// names exact while it lives, so that the width left without a class says how much of an envelope
+// that class makes. An explanation, not a bound: the harness uses it to name what makes an
+// envelope wide.
 //
 // use: Interval x(0.1f);  Interval y = x * x + Interval(1.0);  y.lo() <= exact <= y.hi()
 //      bound::enclose(n, [&](Interval* out) { out[0] = f(Interval(in)); }, lo, hi);
@@ -114,11 +119,54 @@ inline double float_ulp(double x) {
   const double a = std::fabs(x);
   if (a < kFltMin) return kFltTrueMin;
   if (!(a <= kFltMax)) return std::ldexp(1.0, 104);  // FLT_MAX's spacing, for infinite or NaN
-  int e = 0;
-  std::frexp(a, &e);  // a = m 2^e, m in [0.5, 1)
-  return std::ldexp(1.0, e - 24);
+  // 2^exponent of a (a normal double here), by its bits: the sign and mantissa cleared.
+  uint64_t bits;
+  std::memcpy(&bits, &a, sizeof bits);
+  bits &= 0x7ff0000000000000ull;
+  double binade;
+  std::memcpy(&binade, &bits, sizeof binade);
+  return binade * 0x1p-23;
 }
 
+}  // namespace detail
+
+// The classes of the model's allowances, as bits.
+enum Allowance : unsigned {
+  kRounding = 1,    // + - * and int-to-float conversions: either rounding direction (1 ULP)
+  kDivision = 2,    // / : 2.5 ULP
+  kExpLog = 4,      // exp, exp2, log, log2 (and pow, through them)
+  kSqrt = 8,        // inversesqrt: 2 ULP (and sqrt, through it)
+  kSine = 16,       // sin, cos: the assumed 2^-11 absolute
+  kAtan = 32,       // atan, atan2 (and asin, acos): 4096 ULP
+  kAllowances = 6,  // how many classes
+};
+inline const char* allowance_name(unsigned bit) {
+  switch (bit) {
+    case kRounding: return "rounding of + - * (either direction)";
+    case kDivision: return "division's 2.5 ULP";
+    case kExpLog: return "exp/log's ULP allowance";
+    case kSqrt: return "inversesqrt's 2 ULP";
+    case kSine: return "sin/cos's assumed 2^-11";
+    case kAtan: return "atan's 4096 ULP";
+    default: return "?";
+  }
+}
+inline thread_local unsigned tls_exact = 0;
+// While it lives, the allowances of the classes in `mask` are 0 on this thread.
+class ExactScope {
+ public:
+  explicit ExactScope(unsigned mask) : saved_(tls_exact) { tls_exact = saved_ | mask; }
+  ~ExactScope() { tls_exact = saved_; }
+  ExactScope(const ExactScope&) = delete;
+  ExactScope& operator=(const ExactScope&) = delete;
+
+ private:
+  unsigned saved_;
+};
+namespace detail {
+// 1, or 0 while an ExactScope names the class.
+inline double kept(unsigned cls) { return (tls_exact & cls) ? 0.0 : 1.0; }
+inline bool rounds() { return (tls_exact & kRounding) == 0; }
 }  // namespace detail
 
 class Interval;
@@ -175,8 +223,8 @@ class Interval {
   }
   Interval(float f) : Interval(double(f)) {}  // NOLINT
   // A run-time conversion from an integer: correctly rounded in an undefined direction.
-  Interval(int i) { set_flushed(detail::float_down(double(i)), detail::float_up(double(i))); }       // NOLINT
-  Interval(unsigned u) { set_flushed(detail::float_down(double(u)), detail::float_up(double(u))); }  // NOLINT
+  Interval(int i) { set_converted(double(i)); }       // NOLINT
+  Interval(unsigned u) { set_converted(double(u)); }  // NOLINT
 
   // [lo, hi] as they are (both floats or infinite), flushed to reach 0 where they reach a denormal.
   static Interval hull(double lo, double hi) {
@@ -207,6 +255,10 @@ class Interval {
   Interval& operator/=(const Interval& o) { return *this = *this / o; }
 
   friend Interval operator+(const Interval& a, const Interval& b) {
+    if (!detail::rounds()) {
+      const double lo = a.lo_ + b.lo_, hi = a.hi_ + b.hi_;
+      return std::isnan(lo) || std::isnan(hi) ? everything() : hull(lo, hi);
+    }
     double s, e;
     detail::two_sum(a.lo_, b.lo_, s, e);
     const double lo = detail::float_down(s, e);
@@ -221,6 +273,7 @@ class Interval {
     if (a.is_point() && b.is_point()) {
       const double p = a.lo_ * b.lo_;
       if (std::isnan(p)) return everything();  // 0 x inf
+      if (!detail::rounds()) return hull(p, p);
       return hull(detail::float_down(p), detail::float_up(p));
     }
     const double p[4] = {a.lo_ * b.lo_, a.lo_ * b.hi_, a.hi_ * b.lo_, a.hi_ * b.hi_};
@@ -230,6 +283,7 @@ class Interval {
       lo = std::min(lo, v);
       hi = std::max(hi, v);
     }
+    if (!detail::rounds()) return hull(lo, hi);
     return hull(detail::float_down(lo), detail::float_up(hi));
   }
   friend Interval operator/(const Interval& a, const Interval& b);
@@ -264,6 +318,13 @@ class Interval {
   }
 
  private:
+  void set_converted(double d) {
+    if (detail::rounds()) {
+      set_flushed(detail::float_down(d), detail::float_up(d));
+    } else {
+      set_flushed(d, d);
+    }
+  }
   void set_flushed(double lo, double hi) {
     if (std::isnan(lo) || std::isnan(hi)) {
       lo = -detail::kInf;
@@ -305,7 +366,21 @@ inline Interval allow(double lo, double hi, double ulps, double absolute = 0) {
   const double l = std::isinf(lo) ? lo : lo - low_spacing - absolute - std::fabs(lo) * kDoubleSlack;
   const double h = std::isinf(hi) ? hi : hi + high_spacing + absolute + std::fabs(hi) * kDoubleSlack;
   // Every conforming result is a float within the allowance: the smallest float >= l, the largest <= h.
-  return Interval::hull(float_up(l), float_down(h));
+  // (With rounding made exact the ends need not be floats: kept as they are.)
+  // Where no float lies within it (an allowance made exact by an ExactScope), the exact value
+  // rounded either way.
+  if (!rounds()) return Interval::hull(l, h);
+  const double up = float_up(l), down = float_down(h);
+  return up <= down ? Interval::hull(up, down) : Interval::hull(float_down(l), float_up(h));
+}
+
+// x * x for one value x in the interval: [0, max^2] where it straddles 0, rounded outward.
+inline Interval square(const Interval& x) {
+  const double a = x.lo() * x.lo(), b = x.hi() * x.hi();
+  if (std::isnan(a) || std::isnan(b)) return Interval::everything();
+  const double lo = (x.lo() <= 0 && x.hi() >= 0) ? 0.0 : std::min(a, b), hi = std::max(a, b);
+  if (!rounds()) return Interval::hull(lo, hi);
+  return Interval::hull(float_down(lo), float_up(hi));
 }
 
 }  // namespace detail
@@ -322,7 +397,7 @@ inline Interval operator/(const Interval& a, const Interval& b) {
     lo = std::min(lo, v);
     hi = std::max(hi, v);
   }
-  Interval r = detail::allow(lo, hi, 2.5);
+  Interval r = detail::allow(lo, hi, 2.5 * detail::kept(kDivision));
   // Past 2^126 the reciprocal is a denormal, which may flush: the quotient may be 0.
   if (std::max(std::fabs(b.lo()), std::fabs(b.hi())) > 0x1p126)
     return Interval::hull(std::min(r.lo(), 0.0), std::max(r.hi(), 0.0));
@@ -399,11 +474,11 @@ inline Interval fma(const Interval& a, const Interval& b, const Interval& c) { r
 
 inline Interval exp2(const Interval& x) {
   const double m = std::max(std::fabs(x.lo()), std::fabs(x.hi()));
-  return detail::allow(std::exp2(x.lo()), std::exp2(x.hi()), 3 + 2 * m);
+  return detail::allow(std::exp2(x.lo()), std::exp2(x.hi()), (3 + 2 * m) * detail::kept(kExpLog));
 }
 inline Interval exp(const Interval& x) {
   const double m = std::max(std::fabs(x.lo()), std::fabs(x.hi()));
-  return detail::allow(std::exp(x.lo()), std::exp(x.hi()), 3 + 2 * m);
+  return detail::allow(std::exp(x.lo()), std::exp(x.hi()), (3 + 2 * m) * detail::kept(kExpLog));
 }
 namespace detail {
 template <class F>
@@ -411,7 +486,8 @@ Interval log_model(const Interval& x, F f) {
   if (!(x.lo() > 0)) return Interval::everything();  // undefined at x <= 0 (and a flushed 0)
   const bool inside = x.hi() >= 0.5 && x.lo() <= 2.0;
   const bool outside = x.lo() < 0.5 || x.hi() > 2.0;
-  return allow(f(x.lo()), f(x.hi()), outside ? 3.0 : 0.0, inside ? 0x1p-21 : 0.0);
+  const double k = kept(kExpLog);
+  return allow(f(x.lo()), f(x.hi()), outside ? 3.0 * k : 0.0, inside ? 0x1p-21 * k : 0.0);
 }
 }  // namespace detail
 inline Interval log2(const Interval& x) {
@@ -432,7 +508,8 @@ inline Interval pow(const Interval& x, const Interval& y) {
 }
 inline Interval inversesqrt(const Interval& x) {
   if (!(x.lo() >= 0)) return Interval::everything();  // undefined at x < 0
-  return detail::allow(1.0 / std::sqrt(x.hi()), x.lo() == 0 ? detail::kInf : 1.0 / std::sqrt(x.lo()), 2.0);
+  return detail::allow(1.0 / std::sqrt(x.hi()), x.lo() == 0 ? detail::kInf : 1.0 / std::sqrt(x.lo()),
+                       2.0 * detail::kept(kSqrt));
 }
 inline Interval sqrt(const Interval& x) { return Interval(1.0) / inversesqrt(x); }
 
@@ -441,7 +518,8 @@ namespace detail {
 // lies inside; then the assumed absolute error.
 inline Interval sine_model(const Interval& x, double phase) {
   constexpr double kPi = 3.14159265358979323846;
-  if (!std::isfinite(x.lo()) || !std::isfinite(x.hi())) return Interval::raw(-1.0 - 0x1p-11, 1.0 + 0x1p-11);
+  const double k = kept(kSine);
+  if (!std::isfinite(x.lo()) || !std::isfinite(x.hi())) return Interval::raw(-1.0 - 0x1p-11 * k, 1.0 + 0x1p-11 * k);
   double lo = std::sin(x.lo() + phase), hi = std::sin(x.hi() + phase);
   if (lo > hi) std::swap(lo, hi);
   if (x.width() >= 2 * kPi) {
@@ -454,7 +532,7 @@ inline Interval sine_model(const Interval& x, double phase) {
     if (std::floor((b + kPi / 2) / (2 * kPi)) >= std::ceil((a + kPi / 2) / (2 * kPi))) lo = -1;
   }
   const double m = std::max(std::fabs(x.lo()), std::fabs(x.hi()));
-  const double absolute = 0x1p-11 + (m > kPi ? m * 0x1p-22 : 0.0);
+  const double absolute = (0x1p-11 + (m > kPi ? m * 0x1p-22 : 0.0)) * k;
   return allow(lo, hi, 0, absolute + 0x1p-40);
 }
 // atan2 over a box: the corners' angles, unless the box holds the origin (anything) or meets the
@@ -463,11 +541,11 @@ inline Interval atan2_model(const Interval& y, const Interval& x) {
   constexpr double kPi = 3.14159265358979323846;
   if (y.lo() <= 0 && y.hi() >= 0 && x.lo() <= 0) {
     if (x.hi() >= 0) return Interval::everything();  // the origin: undefined
-    return allow(-kPi, kPi, 4096);
+    return allow(-kPi, kPi, 4096 * kept(kAtan));
   }
   const double c[4] = {std::atan2(y.lo(), x.lo()), std::atan2(y.lo(), x.hi()), std::atan2(y.hi(), x.lo()),
                        std::atan2(y.hi(), x.hi())};
-  return allow(*std::min_element(c, c + 4), *std::max_element(c, c + 4), 4096);
+  return allow(*std::min_element(c, c + 4), *std::max_element(c, c + 4), 4096 * kept(kAtan));
 }
 }  // namespace detail
 inline Interval sin(const Interval& x) { return detail::sine_model(x, 0.0); }
@@ -524,6 +602,7 @@ class Affine {
     Affine r;
     r.c_ = -c_;
     r.n_ = n_;
+    r.rad_ = rad_;
     r.affine_ = affine_;
     for (int i = 0; i < n_; ++i) {
       r.id_[i] = id_[i];
@@ -545,8 +624,12 @@ class Affine {
     return combine(a.c_ - b.c_, 1, a, -1, &b, 0, a.range_ - b.range_, 1);
   }
   // (x0 + X)(y0 + Y) = x0 y0 + y0 X + x0 Y + X Y, with |X Y| <= rad(X) rad(Y) on a new symbol.
+  // A value times itself (the same form: the same symbols, so the same value) is a square, never
+  // negative: a dot(d, d) whose d straddles 0 stays >= 0, where two plain intervals would dip below
+  // and the length after it be undefined.
   friend Affine operator*(const Affine& a, const Affine& b) {
-    return combine(a.c_ * b.c_, b.c_, a, a.c_, &b, a.radius() * b.radius(), a.range_ * b.range_, 1);
+    const Interval model = a.same_value(b) ? detail::square(a.range_) : a.range_ * b.range_;
+    return combine(a.c_ * b.c_, b.c_, a, a.c_, &b, a.radius() * b.radius(), model, 1);
   }
   friend Affine operator/(const Affine& a, const Affine& b) {
     const Interval model = a.range_ / b.range_;
@@ -556,7 +639,7 @@ class Affine {
     const double y0 = b.c_, d0 = 1.0 / (y0 * y0);
     const double dev = std::max(std::fabs(1.0 / (b.lo() * b.lo()) - d0), std::fabs(1.0 / (b.hi() * b.hi()) - d0));
     const Affine recip = combine(1.0 / y0, -d0, b, 0, nullptr, dev * b.radius(), Interval::everything(), 0);
-    return (a.exact_product(recip)).allowance(model, 2.5, 0);
+    return (a.exact_product(recip)).allowance(model, 2.5 * detail::kept(kDivision), 0);
   }
 
   friend bool operator<(const Affine& a, const Affine& b) { return a.range_ < b.range_; }
@@ -578,14 +661,20 @@ class Affine {
   }
 
  private:
-  double radius() const {
-    double r = 0;
-    for (int i = 0; i < n_; ++i) r += std::fabs(a_[i]);
-    return r;
+  // Whether two forms are one value: the same finite form, symbol for symbol.
+  bool same_value(const Affine& o) const {
+    if (this == &o) return affine_;
+    if (!affine_ || !o.affine_ || n_ != o.n_ || c_ != o.c_) return false;
+    for (int i = 0; i < n_; ++i)
+      if (id_[i] != o.id_[i] || a_[i] != o.a_[i]) return false;
+    return true;
   }
+  // The sum of the coefficients' magnitudes, kept as they are pushed (in their order).
+  double radius() const { return rad_; }
   void from_interval(const Interval& r) {
     range_ = r;
     n_ = 0;
+    rad_ = 0;
     affine_ = std::isfinite(r.lo()) && std::isfinite(r.hi());
     c_ = affine_ ? r.mid() : 0;
     if (affine_ && !r.is_point()) {
@@ -598,6 +687,7 @@ class Affine {
     id_[n_] = id;
     a_[n_] = coef;
     ++n_;
+    rad_ += std::fabs(coef);
   }
 
   // alpha x + beta y around `centre` (which the caller formed from the centres), plus `fresh` on
@@ -611,6 +701,7 @@ class Affine {
     Affine r;
     r.affine_ = true;
     r.n_ = 0;
+    r.rad_ = 0;
     r.c_ = centre;
     // The double error of every coefficient and of the centre: 2^-52 of each magnitude.
     double slack = std::fabs(centre);
@@ -641,7 +732,19 @@ class Affine {
     fresh += (slack + std::fabs(alpha * x.c_) + (y ? std::fabs(beta * y->c_) : 0.0)) * 0x1p-51;
     // Fold the smallest terms into the fresh one until they fit (keeping one slot for it): the
     // drop-th smallest magnitude by selection, then one pass.
-    if (n > kAffineTerms - 1) {
+    if (n == kAffineTerms) {
+      // One too many, the common case: the first of the smallest goes (as the general rule below
+      // would take it), found in one pass.
+      int smallest = 0;
+      for (int m = 1; m < n; ++m)
+        if (std::fabs(coefs[m]) < std::fabs(coefs[smallest])) smallest = m;
+      fresh += std::fabs(coefs[smallest]);
+      for (int m = smallest + 1; m < n; ++m) {
+        ids[m - 1] = ids[m];
+        coefs[m - 1] = coefs[m];
+      }
+      --n;
+    } else if (n > kAffineTerms - 1) {
       const int drop = n - (kAffineTerms - 1);
       double mags[2 * kAffineTerms];
       for (int m = 0; m < n; ++m) mags[m] = std::fabs(coefs[m]);
@@ -665,7 +768,7 @@ class Affine {
     }
     for (int m = 0; m < n; ++m) r.push(ids[m], coefs[m]);
     double rad = r.radius() + fresh;
-    if (round) {
+    if (round && detail::rounds()) {
       const double big = std::fabs(centre) + rad;
       const double rounding = detail::float_ulp(big);
       fresh += rounding;
@@ -707,6 +810,7 @@ class Affine {
   }
 
   double c_;
+  double rad_;  // radius(): sum |a_i|
   int n_;
   bool affine_;  // false where the range is infinite: the value is its range alone
   uint32_t id_[kAffineTerms];
@@ -762,14 +866,16 @@ inline Affine exp2(const Affine& x) {
   const double x0 = x.mid(), k = std::log(2.0);
   const auto d = [k](double v) { return k * std::exp2(v); };
   const double m = std::max(std::fabs(x.lo()), std::fabs(x.hi()));
-  return x.unary(std::exp2(x0), d(x0), detail::monotone_dev(d, x.lo(), x.hi(), x0), model, 3 + 2 * m, 0);
+  return x.unary(std::exp2(x0), d(x0), detail::monotone_dev(d, x.lo(), x.hi(), x0), model,
+                 (3 + 2 * m) * detail::kept(kExpLog), 0);
 }
 inline Affine exp(const Affine& x) {
   const Interval model = exp(x.range());
   const double x0 = x.mid();
   const auto d = [](double v) { return std::exp(v); };
   const double m = std::max(std::fabs(x.lo()), std::fabs(x.hi()));
-  return x.unary(std::exp(x0), d(x0), detail::monotone_dev(d, x.lo(), x.hi(), x0), model, 3 + 2 * m, 0);
+  return x.unary(std::exp(x0), d(x0), detail::monotone_dev(d, x.lo(), x.hi(), x0), model,
+                 (3 + 2 * m) * detail::kept(kExpLog), 0);
 }
 namespace detail {
 inline Affine log_affine(const Affine& x, const Interval& model, double scale, double f0) {
@@ -777,7 +883,9 @@ inline Affine log_affine(const Affine& x, const Interval& model, double scale, d
   const double x0 = x.mid();
   const auto d = [scale](double v) { return scale / v; };
   const bool inside = x.hi() >= 0.5 && x.lo() <= 2.0, outside = x.lo() < 0.5 || x.hi() > 2.0;
-  return x.unary(f0, d(x0), monotone_dev(d, x.lo(), x.hi(), x0), model, outside ? 3.0 : 0.0, inside ? 0x1p-21 : 0.0);
+  const double k = kept(kExpLog);
+  return x.unary(f0, d(x0), monotone_dev(d, x.lo(), x.hi(), x0), model, outside ? 3.0 * k : 0.0,
+                 inside ? 0x1p-21 * k : 0.0);
 }
 }  // namespace detail
 inline Affine log2(const Affine& x) {
@@ -793,7 +901,8 @@ inline Affine inversesqrt(const Affine& x) {
   if (!(x.lo() > 0)) return Affine(model);
   const double x0 = x.mid();
   const auto d = [](double v) { return -0.5 / (v * std::sqrt(v)); };
-  return x.unary(1.0 / std::sqrt(x0), d(x0), detail::monotone_dev(d, x.lo(), x.hi(), x0), model, 2.0, 0);
+  return x.unary(1.0 / std::sqrt(x0), d(x0), detail::monotone_dev(d, x.lo(), x.hi(), x0), model,
+                 2.0 * detail::kept(kSqrt), 0);
 }
 inline Affine sqrt(const Affine& x) { return Affine(1.0) / inversesqrt(x); }
 namespace detail {
@@ -803,7 +912,7 @@ inline Affine sine_affine(const Affine& x, double phase) {
   const Interval model = sine_model(x.range(), phase);
   const double x0 = x.mid();
   const double m = std::max(std::fabs(x.lo()), std::fabs(x.hi()));
-  const double absolute = 0x1p-11 + (m > kPi ? m * 0x1p-22 : 0.0) + 0x1p-40;
+  const double absolute = (0x1p-11 + (m > kPi ? m * 0x1p-22 : 0.0)) * kept(kSine) + 0x1p-40;
   return x.unary(std::sin(x0 + phase), std::cos(x0 + phase), 0.5 * x.width(), model, 0, absolute);
 }
 }  // namespace detail

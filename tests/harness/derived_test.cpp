@@ -87,6 +87,34 @@ TEST_CASE("derived: a result a few ULP outside the envelope fails and says so", 
   CHECK(s.max_tolerance_ratio > 1);
 }
 
+TEST_CASE("derived: the widest envelope names the allowance that makes it", "[harness][derived]") {
+  InputOptions options;
+  options.random = 500;
+  const auto cause = [&](const std::string& name) {
+    FunctionSpec spec = library_registry().get(name);
+    spec.error_tolerance = Tolerance::derived();
+    const InputSet inputs = make_inputs(spec, options);
+    const auto reference = evaluate(spec, Backend::Cpu64, inputs, nullptr);
+    const ErrorStats s = compare_derived(spec, inputs, evaluate(spec, Backend::Cpu32, inputs, nullptr), reference,
+                                         derive_envelope(spec, inputs));
+    INFO(name << ": " << s.derived_widest_cause);
+    REQUIRE_FALSE(s.derived_widest_shares.empty());
+    for (const auto& [what, share] : s.derived_widest_shares) CHECK((share > 0 && share <= 1));
+    return s;
+  };
+  // equirectToDir's direction is cos and sin of the angles: their assumed 2^-11 is nearly all of it.
+  const ErrorStats trig = cause("equirectToDir");
+  CHECK(trig.derived_widest_shares.front().first.find("sin/cos") != std::string::npos);
+  CHECK(trig.derived_widest_shares.front().second > 0.9);
+  CHECK(trig.derived_widest_cause.find("sin/cos") == 0);
+  // smoothpulse is + - * and smoothstep's division: neither sine nor atan has a part in it.
+  const ErrorStats plain = cause("smoothpulse");
+  for (const auto& [what, share] : plain.derived_widest_shares) {
+    CHECK(what.find("sin/cos") == std::string::npos);
+    CHECK(what.find("atan") == std::string::npos);
+  }
+}
+
 TEST_CASE("derived: the whole library passes on gl and gl-frag", "[harness][derived][gpu]") {
   const std::vector<FunctionSpec> specs = library_with_derived();
   std::vector<const FunctionSpec*> functions;

@@ -98,6 +98,60 @@ TEST_CASE("bound: sin and cos get 2^-11 absolute in [-pi, pi], more outside", "[
   CHECK(wide.hi() >= 1.0 + 0x1p-11 - 1e-9);
 }
 
+TEST_CASE("bound: an ExactScope takes its classes' allowance away, and only while it lives", "[bound]") {
+  using criminowl::bound::ExactScope;
+  const Interval x(0.1f), y(0.3f);
+  const double product = double(0.1f) * double(0.3f);
+  {
+    const ExactScope exact(criminowl::bound::kRounding);
+    const Interval p = x * y;
+    CHECK(p.is_point());
+    CHECK(p.lo() == product);
+    // The other classes keep theirs.
+    CHECK(criminowl::bound::sin(x).width() == Approx(2 * 0x1p-11).epsilon(1e-3));
+  }
+  CHECK_FALSE((x * y).is_point());
+  {
+    const ExactScope exact(criminowl::bound::kSine);
+    // Left: the exact value rounded to a float, either way.
+    CHECK(criminowl::bound::sin(Interval(1.0f)).width() <= 0x1p-24);
+    CHECK(criminowl::bound::sin(Interval(1.0f)).contains(std::sin(double(1.0f))));
+  }
+  {
+    const ExactScope exact(criminowl::bound::kDivision | criminowl::bound::kSqrt);
+    // 1 / inversesqrt(2): each made exact, only the results' rounding to floats is left (1 ULP each end).
+    CHECK(criminowl::bound::sqrt(Interval(2.0f)).width() <= 2 * 0x1p-23);
+  }
+  CHECK(criminowl::bound::sqrt(Interval(2.0f)).width() > 4 * 0x1p-23);
+  // The affine form takes the same scope.
+  {
+    const ExactScope exact(criminowl::bound::kRounding);
+    using criminowl::bound::Affine;
+    const Affine a = Affine(0.1f) * Affine(0.3f) + Affine(0.7f);
+    CHECK(a.width() < 1e-12);
+  }
+}
+
+TEST_CASE("bound: an affine value times itself is a square, never negative", "[bound]") {
+  using criminowl::bound::Affine;
+  // A value that straddles 0, on a symbol of its own, and the same difference formed from it.
+  const Affine d = Affine(Interval::hull(-0x1p-24, 0x1p-23)) + Affine(0.0f);
+  REQUIRE(d.lo() < 0);
+  REQUIRE(d.hi() > 0);
+  const Affine squared = d * d;
+  CHECK(squared.lo() == 0);
+  CHECK(squared.hi() >= std::max(d.lo() * d.lo(), d.hi() * d.hi()));
+  // So its length is defined (and small), where plain intervals give [-inf, inf].
+  const glm::vec<2, Affine> v(d, d);
+  const Affine length = criminowl::bound::sqrt(glm::dot(v, v));
+  CHECK(std::isfinite(length.lo()));
+  CHECK(length.hi() < 1e-6);
+  CHECK(criminowl::bound::sqrt(d.range() * d.range()).is_everything());
+  // Two different values with equal ranges are not a square.
+  const Affine e = Affine(Interval::hull(-0x1p-24, 0x1p-23)) + Affine(0.0f);
+  CHECK((d * e).lo() < 0);
+}
+
 TEST_CASE("bound: denormals may flush to zero", "[bound]") {
   const Interval d(1e-40f);
   CHECK(d.lo() == 0.0);

@@ -9,7 +9,7 @@ ROW_KEYS = {"function", "backend", "reference", "samples", "checked", "max_ulp",
             "max_ulp_nonzero", "max_tolerance_ratio",
             "max_abs_vs_cpu32", "nan", "inf", "out_of_range", "over_tolerance", "tolerance", "pass",
             "derived_max_width", "derived_median_width", "derived_max_width_ulp", "derived_median_width_ulp",
-            "tightness", "undecided", "outside_envelope", "ill_conditioned", "worst_index",
+            "tightness", "undecided", "outside_envelope", "ill_conditioned", "widest_cause", "worst_index",
             "worst_reason", "worst_input", "worst_value", "worst_reference", "seconds"}
 # What ring.glsl is held to: safelength's 4 ULP at |p| < 8 and the subtraction's rounding are
 # below 2e-6 (test_user_source.py derives the bound).
@@ -134,6 +134,9 @@ def test_a_library_function_against_its_derived_envelope():
         assert 0 < row["derived_max_width"] < 1e-5
         assert row["derived_median_width"] <= row["derived_max_width"]
         assert row["undecided"] >= 0 and row["ill_conditioned"] >= 0
+        # what makes the widest envelope: shares of its width by allowance class, none of them trigonometry
+        assert row["widest_cause"] and all(0 < share <= 1 for share in row["widest_cause"].values())
+        assert not any("sin/cos" in what for what in row["widest_cause"])
     # without it, the derived figures are None
     plain = criminowl.check("smoothpulse", samples=500, backends=["cpu32"])[0]
-    assert plain["tightness"] is None and plain["derived_max_width"] is None
+    assert plain["tightness"] is None and plain["derived_max_width"] is None and plain["widest_cause"] is None
