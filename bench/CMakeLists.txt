@@ -82,6 +82,13 @@ if(CRIMINOWL_BUILD_TESTS)
   # The quick modes run in CI so the benchmarks cannot rot; their figures are not asserted.
   add_test(NAME "bench: check-speed --quick runs" COMMAND criminowl-bench-check-speed --quick)
   set_tests_properties("bench: check-speed --quick runs" PROPERTIES LABELS "bench;gpu")
+  # --derived on one pattern function: the derived columns are printed, with a ratio, and the
+  # results inside their envelope (a warning otherwise, which fails the test).
+  add_test(NAME "bench: check-speed --derived times both checks"
+    COMMAND criminowl-bench-check-speed --derived --function spte --backend gl --samples 20000 --repeats 1)
+  set_tests_properties("bench: check-speed --derived times both checks" PROPERTIES LABELS "bench;gpu"
+    PASS_REGULAR_EXPRESSION "derived s +ratio.*\nspte +gl( +[0-9.-]+)+ +[0-9]+\\.[0-9][0-9]\n"
+    FAIL_REGULAR_EXPRESSION "warning:")
   # The soak's quick mode (50 checks, 10 renders, 5 IBL builds): it exits 1 when the resident set grows
   # past its bound or a GL object outlives its phase, so this test holds the bounds, not only the run.
   add_test(NAME "bench: criminowl-bench-soak --quick holds its bounds"

@@ -3,8 +3,11 @@
 // apart. The foundation's goal: 1e6 inputs on `gl` within 2 s on llvmpipe on the 2-core machine,
 // and the same 2 s on `vk`. For vk, the time glslang takes to make the SPIR-V and the SPIR-V's size
 // are printed apart from the compile (which there includes the driver's pipeline build).
+// With --derived, the same check against the derived envelope (Tolerance::derived(): the mirror on
+// criminowl::bound::Derived for every sample, then compare_derived) is timed beside it, in the same
+// run: issue 15's goal is at most 5 times the plain check's time for a pattern function.
 //
-//   criminowl-bench-check-speed [--samples N] [--repeats R] [--function NAME]... [--backend B]... [--quick]
+//   criminowl-bench-check-speed [--samples N] [--repeats R] [--function NAME]... [--backend B]... [--derived] [--quick]
 //
 // Exit 0 (and for --help), 2 with "criminowl-bench-check-speed: error: ..." for a bad option or a
 // failure (bench/command_line.hpp).
@@ -43,7 +46,7 @@ double median(std::vector<double> v) {
 
 struct Args {
   size_t samples = 1000000, repeats = 5;
-  bool quick = false;
+  bool quick = false, derived = false;
   std::vector<std::string> functions, backends;
 };
 
@@ -77,6 +80,10 @@ void add_options(CLI::App& app, Args& a) {
       ->allow_extra_args(false)
       ->delimiter(',')
       ->check(kBackend);
+  app.add_flag(
+      "--derived", a.derived,
+      "Also time the check against the derived envelope (--tolerance derived): deriving it, and the comparison, "
+      "beside the plain check, and their ratio");
   app.add_flag("--quick", a.quick, "Fewer inputs and repetitions (explicit --samples and --repeats still win)");
 }
 
@@ -115,8 +122,10 @@ int main(int argc, char** argv) {
     else if (!no_vulkan.empty())
       std::printf("vulkan: none (%s): vk left out\n", no_vulkan.c_str());
     std::printf("samples: %zu, repeats: %zu (median reported)\n\n", samples, repeats);
-    std::printf("%-18s %-8s %12s %12s %12s %12s %10s %10s %10s\n", "function", "backend", "compile ms", "generate ms",
+    std::printf("%-18s %-8s %12s %12s %12s %12s %10s %10s %10s", "function", "backend", "compile ms", "generate ms",
                 "evaluate ms", "compare ms", "total s", "spirv ms", "spirv KiB");
+    if (args.derived) std::printf(" %12s %12s %12s %10s", "derive ms", "d-compare ms", "derived s", "ratio");
+    std::printf("\n");
     for (const FunctionSpec* spec : specs) {
       for (Backend backend : backends) {
         GpuRunner gpu(context, library);  // fresh: the compile is measured each time
@@ -143,7 +152,9 @@ int main(int argc, char** argv) {
         one.extremes = false;
         evaluate(*spec, backend, make_inputs(*spec, one), &gpu);
         const double compile = seconds_since(t0);
-        std::vector<double> gen, eval, cmp, total;
+        std::vector<double> gen, eval, cmp, total, derive, derived_cmp, derived_total;
+        FunctionSpec derived_spec = *spec;
+        derived_spec.error_tolerance = Tolerance::derived();
         InputOptions options;
         options.random = samples;
         options.grid = 0;
@@ -166,10 +177,33 @@ int main(int argc, char** argv) {
           eval.push_back(e);
           cmp.push_back(c);
           total.push_back(g + e + c);
+          if (!args.derived) continue;
+          // The derived check on the same inputs and GPU results: the envelope, then the cpu64
+          // reference and the comparison against the envelope (what check --tolerance derived does
+          // beyond the plain check: generating and evaluating are the same).
+          t1 = Clock::now();
+          const Envelope envelope = derive_envelope(derived_spec, inputs);
+          const double d = seconds_since(t1);
+          t1 = Clock::now();
+          const auto derived_ref = evaluate(derived_spec, Backend::Cpu64, inputs, nullptr);
+          const ErrorStats derived_stats = compare_derived(derived_spec, inputs, out, derived_ref, envelope);
+          const double dc = seconds_since(t1);
+          if (!derived_stats.pass)
+            std::fprintf(stderr, "warning: %s on %s is outside its derived envelope\n", spec->name.c_str(),
+                         backend_name(backend).c_str());
+          derive.push_back(d);
+          derived_cmp.push_back(dc);
+          derived_total.push_back(g + e + d + dc);
         }
-        std::printf("%-18s %-8s %12.1f %12.1f %12.1f %12.1f %10.3f %10s %10s\n", spec->name.c_str(),
+        std::printf("%-18s %-8s %12.1f %12.1f %12.1f %12.1f %10.3f %10s %10s", spec->name.c_str(),
                     backend_name(backend).c_str(), compile * 1e3, median(gen) * 1e3, median(eval) * 1e3,
                     median(cmp) * 1e3, median(total), spirv_ms.c_str(), spirv_kib.c_str());
+        // The ratio of the medians of one run's repetitions (each repetition times both).
+        if (args.derived)
+          std::printf(" %12.1f %12.1f %12.3f %10.2f", median(derive) * 1e3, median(derived_cmp) * 1e3,
+                      median(derived_total), median(derived_total) / median(total));
+        std::printf("\n");
+        std::fflush(stdout);
       }
     }
   } catch (const std::bad_alloc&) {

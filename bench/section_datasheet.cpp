@@ -74,6 +74,16 @@ std::string topic_of(const h::FunctionSpec& spec) {
 // slower than float), at least 2^16.
 size_t half_samples(size_t samples) { return std::max(samples / 10, size_t(1) << 16); }
 
+// The derived columns' random samples: the mirror on bound::Derived costs 10 to 100 us a sample for
+// the noise and wood (hundreds of affine operations), so 2^16 (2^12 quick), plus the grid.
+size_t derived_samples(bool quick) { return quick ? size_t(1) << 12 : size_t(1) << 16; }
+
+// Where the hand tolerance stands against the envelope (h::envelope_over_hand).
+std::string hand_verdict(double over_hand) {
+  if (over_hand < 0) return "-";
+  return over_hand > 1 ? "tighter" : "looser";
+}
+
 }  // namespace
 
 std::vector<Table> datasheet_section(Context& context) {
@@ -101,20 +111,47 @@ std::vector<Table> datasheet_section(Context& context) {
       "max_ulp_nonzero is max_ulp over the results with |cpu64| >= 2^-20 (about 1e-6); nearer 0 a float's spacing "
       "vanishes and a result is judged on max_abs alone (max_ulp keeps every result). error_over_tolerance: the "
       "worst checked result's error in units of the function's own tolerance (the smallest of error / bound over "
-      "its bounds; <= 1 passes), the accuracy axis of the datasheet plot.";
-  t.columns = {"function",        "topic",
-               "samples",         "ns_per_eval",
-               "ns_min",          "ns_max",
-               "gross_ns",        "overhead_ns",
-               "noise_ns",        "resolved",
-               "clock",           "max_ulp",
-               "mean_ulp",        "max_abs",
-               "tolerance",       "pass",
-               "vk_max_ulp",      "vk_max_abs",
-               "vk_pass",         "gl_vk_max_abs",
-               "cpu16_max_abs",   "vkf16_max_abs",
-               "half_over",       "half_verdict",
-               "max_ulp_nonzero", "error_over_tolerance"};
+      "its bounds; <= 1 passes), the accuracy axis of the datasheet plot. derived_*: `criminowl check --tolerance "
+      "derived` on gl over " +
+      std::to_string(derived_samples(context.options.quick)) +
+      " random samples and the grid: the GLSL 4.60 precision envelope's max width (hi - lo, docs/derived.md), its "
+      "tightness (that width over the observed max abs error), the undecided samples, and what makes the widest "
+      "envelope (the share of its width each allowance of the model makes). envelope_over_hand: the envelope's "
+      "farthest reach from cpu64 over what the hand tolerance allows there, the worst sample's; above 1 the hand "
+      "tolerance is tighter than GLSL promises (a claim about llvmpipe), below 1 looser (it could be that factor "
+      "tighter and still pass every conforming GPU).";
+  t.columns = {"function",
+               "topic",
+               "samples",
+               "ns_per_eval",
+               "ns_min",
+               "ns_max",
+               "gross_ns",
+               "overhead_ns",
+               "noise_ns",
+               "resolved",
+               "clock",
+               "max_ulp",
+               "mean_ulp",
+               "max_abs",
+               "tolerance",
+               "pass",
+               "vk_max_ulp",
+               "vk_max_abs",
+               "vk_pass",
+               "gl_vk_max_abs",
+               "cpu16_max_abs",
+               "vkf16_max_abs",
+               "half_over",
+               "half_verdict",
+               "max_ulp_nonzero",
+               "error_over_tolerance",
+               "derived_max_width",
+               "derived_tightness",
+               "derived_undecided",
+               "envelope_over_hand",
+               "hand_vs_derived",
+               "widest_cause"};
   const std::string no_vk = h::vulkan_unavailable_reason();
   if (!no_vk.empty()) t.note += " No Vulkan device here (" + no_vk + "): the vk and vk-f16 columns are -.";
 
@@ -198,6 +235,22 @@ std::vector<Table> datasheet_section(Context& context) {
     }
     const std::string half_verdict = half_pass ? "keeps" : half_range ? "range" : "precision";
 
+    // The derived envelope on gl, and the hand tolerance against it.
+    h::FunctionSpec derived_spec = *spec;
+    derived_spec.error_tolerance = h::Tolerance::derived();
+    h::InputOptions derived_options;
+    derived_options.random = derived_samples(context.options.quick);
+    const h::InputSet derived_inputs = h::make_inputs(derived_spec, derived_options);
+    const h::Envelope envelope = h::derive_envelope(derived_spec, derived_inputs);
+    const auto derived_reference = h::evaluate(derived_spec, h::Backend::Cpu64, derived_inputs, nullptr);
+    const h::ErrorStats d = h::compare_derived(derived_spec, derived_inputs,
+                                               h::evaluate(derived_spec, h::Backend::Gl, derived_inputs, &gpu),
+                                               derived_reference, envelope);
+    if (!d.pass) progress("datasheet", spec->name + " on gl is outside its derived envelope: " + d.worst_reason);
+    const double over_hand =
+        h::envelope_over_hand(*spec, derived_inputs, derived_reference, envelope, spec->error_tolerance);
+    const double tightness = h::derived_tightness(d);
+
     const double net = (gross.median - overhead.median) * per;
     // What the subtraction can resolve: the spread of the overhead's own repetitions.
     const double noise = (overhead.max - overhead.min) * per;
@@ -231,7 +284,13 @@ std::vector<Table> datasheet_section(Context& context) {
            num(half_values ? double(half_over) / double(half_values) : 0.0, 3),
            half_verdict,
            num(e.max_ulp_nonzero, 3),
-           num(e.max_tolerance_ratio, 3)});
+           num(e.max_tolerance_ratio, 3),
+           num(d.derived_max_width, 3),
+           tightness < 0 ? "-" : num(tightness, 3),
+           std::to_string(d.undecided),
+           over_hand < 0 ? "-" : num(over_hand, 3),
+           hand_verdict(over_hand),
+           d.derived_widest_cause});
     ++done;
     progress("datasheet", std::to_string(done) + "/" + std::to_string(specs.size()) + " " + spec->name + ": " +
                               num(net, 3) + " ns/eval, max ulp " + num(e.max_ulp, 3));

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
-"""Writes the README's summary of the two compiler paths and of half precision, from the recorded
-checks in bench/results/<machine>/: check_gl_vk.txt (`criminowl check --backend gl --backend vk`,
-whose second table compares the two GPU paths) and check_half.txt (`criminowl check --backend
-cpu16 --backend vk-f16`). A half row's verdict: `keeps` when it passes, `range` when its worst
+"""Writes the README's summary of the two compiler paths, of half precision and of the derived
+envelopes, from the recorded checks in bench/results/<machine>/: check_gl_vk.txt (`criminowl check
+--backend gl --backend vk`, whose second table compares the two GPU paths), check_half.txt
+(`criminowl check --backend cpu16 --backend vk-f16`), check_derived.csv (`criminowl check
+--tolerance derived --backend gl --backend gl-frag`) and datasheet.csv (criminowl-bench: each hand
+tolerance against its envelope, envelope_over_hand). A half row's verdict: `keeps` when it passes, `range` when its worst
 failure is a NaN or Inf or a cpu64 value past half's 65504, `precision` otherwise (the datasheet's
 half_verdict, bench/section_datasheet.cpp, by the same rule). The summary sits between the README's
 `<!-- precision -->` and `<!-- /precision -->`. With --check it writes nothing and exits 1 when the
@@ -10,6 +12,7 @@ README differs (a ctest runs it).
 
 Usage: scripts/gen_precision_table.py [--check]
 """
+import csv
 import pathlib
 import re
 import sys
@@ -18,6 +21,8 @@ from readme_block import update
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "bench" / "results" / "llvmpipe-llvm15"
+# The issue's goal for an envelope: its max width at most 10 times the observed max error.
+TIGHT = 10
 BEGIN, END = "<!-- precision -->", "<!-- /precision -->"
 
 
@@ -67,6 +72,71 @@ def half():
     return verdicts, min(samples.values())
 
 
+def derived():
+    """function -> (passes on every backend, worst tightness, the widest envelope's first cause), and
+    the samples per function, from check_derived.csv."""
+    path = RESULTS / "check_derived.csv"
+    rows = {}
+    samples = None
+    with path.open(newline="") as f:
+        for r in csv.DictReader(f):
+            if r["tightness"] == "" and r["derived_max_width"] == "":
+                fail(f"{path}: {r['function']} on {r['backend']} has no derived figures (not --tolerance derived?)")
+            tight = float(r["tightness"]) if r["tightness"] else 0.0
+            cause = r["widest_cause"].split(", ")[0].rsplit(" ", 1)[0] if r["widest_cause"] else "-"
+            passed, worst, first = rows.get(r["function"], (True, 0.0, cause))
+            if tight > worst:
+                first = cause
+            rows[r["function"]] = (passed and r["pass"] == "pass", max(worst, tight), first)
+            samples = int(r["samples"]) if samples is None else min(samples, int(r["samples"]))
+    if not rows:
+        fail(f"{path}: no rows")
+    return rows, samples
+
+
+def doc_envelopes():
+    """function -> whether its GLSL doc block's `envelope:` field names it (the field that says its
+    hand tolerance is tighter than the GLSL envelope), for every function a doc block's `name:` lists
+    or its file defines."""
+    named = {}
+    for path in sorted((ROOT / "glsl" / "criminowl").rglob("*.glsl")):
+        text = path.read_text()
+        block = text[:text.find("*/")] if text.startswith("/*") else ""
+        listed = re.search(r"^name: (.*)$", block, re.M)
+        if not listed:
+            continue
+        # the names the block lists and the functions the file defines
+        names = {n.strip() for n in listed.group(1).split(",")}
+        names |= set(re.findall(r"^\s*(?:float|int|uint|bool|[iu]?vec[234]|mat[234])\s+([A-Za-z_]\w*)\s*\(",
+                                text, re.M))
+        field = re.search(r"^envelope: (.*?)(?=^\S|\Z)", block, re.M | re.S)
+        for name in sorted(names):
+            named[name] = bool(field and re.search(rf"\b{re.escape(name)}\b", field.group(1)))
+    return named
+
+
+def hand_against_envelope():
+    """The functions whose hand tolerance is tighter than the envelope, from datasheet.csv; each must
+    say so in its doc block's `envelope:` field, and no other may."""
+    path = RESULTS / "datasheet.csv"
+    lines = [l for l in path.read_text().splitlines() if not l.startswith("#")]
+    named = doc_envelopes()
+    tighter, wrong = [], []
+    for r in csv.DictReader(lines):
+        if "envelope_over_hand" not in r:
+            fail(f"{path}: no envelope_over_hand column (run criminowl-bench again)")
+        is_tighter = r["hand_vs_derived"] == "tighter"
+        if is_tighter:
+            tighter.append(f"{r['function']} ({float(r['envelope_over_hand']):.3g})")
+        doc_name = r["function"] if r["function"] in named else re.sub(r"Default$", "", r["function"])
+        if named.get(doc_name, False) != is_tighter:
+            wrong.append(f"{r['function']} ({'tighter' if is_tighter else 'not tighter'} in datasheet.csv, "
+                         f"{'named' if named.get(doc_name) else 'not named'} in its doc block's envelope: field)")
+    if wrong:
+        fail("the GLSL doc blocks' envelope: fields disagree with datasheet.csv: " + "; ".join(wrong))
+    return tighter
+
+
 def count(n):
     for power, name in ((10**6, "e6"), (10**5, "e5")):
         if n >= power:
@@ -94,9 +164,24 @@ def table():
         ("half breaks by range (inf, or past 65504), on both", f"{len(both('range'))}: " + ", ".join(both("range"))),
         ("the two half paths disagree", ", ".join(split) if split else "none"),
     ]
+    envelopes, derived_samples = derived()
+    outside = [n for n, (ok, _, _) in envelopes.items() if not ok]
+    tight = [n for n, (_, t, _) in envelopes.items() if t <= TIGHT]
+    rows.append((f"inside the derived GLSL envelope on gl and gl-frag ({count(derived_samples)} samples)",
+                 f"{len(envelopes) - len(outside)} of {len(envelopes)}" + (": not " + ", ".join(outside) if outside else "")))
+    rows.append((f"envelope within {TIGHT:g}x the observed error (tightness)", f"{len(tight)} of {len(envelopes)}"))
+    causes = {}
+    for n, (_, t, cause) in envelopes.items():
+        if t > TIGHT:
+            causes.setdefault(cause, []).append(f"{n} ({t:.3g})")
+    for cause, names in sorted(causes.items(), key=lambda kv: -len(kv[1])):
+        rows.append((f"wider, the widest envelope mostly from {cause}", f"{len(names)}: " + ", ".join(names)))
+    tighter = hand_against_envelope()
+    rows.append(("hand tolerance tighter than the envelope (a claim about llvmpipe; envelope over hand)",
+                 f"{len(tighter)}: " + ", ".join(tighter) if tighter else "none"))
     out = [BEGIN,
-           "<!-- Generated by scripts/gen_precision_table.py from bench/results/llvmpipe-llvm15/check_gl_vk.txt"
-           " and check_half.txt; do not edit. -->",
+           "<!-- Generated by scripts/gen_precision_table.py from bench/results/llvmpipe-llvm15/check_gl_vk.txt,"
+           " check_half.txt, check_derived.csv and datasheet.csv; do not edit. -->",
            "| on lavapipe and llvmpipe | functions |", "|---|---|"]
     out += [f"| {a} | {b} |" for a, b in rows]
     out.append(END)

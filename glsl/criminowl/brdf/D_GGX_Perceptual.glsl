@@ -29,6 +29,10 @@ tolerance: 16 ULP. alpha^2 carries 1.5u (u = 2^-24), NoH^2 alpha^2 2.5u, (1 - No
   (1 - NoH is exact for NoH >= 0.5), their non-negative sum 3u; pi d d 7.5u (pi's own rounding
   included); the quotient 14u with GLSL's 2.5 ULP division (5u). An ULP is at least u of the
   value, so 14 ULP, rounded up.
+envelope: D_GGX_Perceptual is tighter than the GLSL 4.60 envelope: the sum above counts u, round to
+  nearest's half ULP, per rounding, where GLSL leaves the rounding direction undefined (up to 1 ULP
+  each); so it is a claim about llvmpipe and lavapipe, not about GLSL; `--tolerance derived` holds
+  any conforming GPU (docs/derived.md, datasheet.csv's envelope_over_hand).
 */
 #ifndef FNC_D_GGX_PERCEPTUAL
 #define FNC_D_GGX_PERCEPTUAL

@@ -23,6 +23,10 @@ guards:
 tolerance: 8 ULP per channel: x is exact for VoH >= 0.5 (0.5u, u = 2^-24, below), its fifth
   power 5 times that plus three products: 4u; 1 - F0 0.5u, the product 5u, the non-negative sum
   5.5u; an ULP is at least u of the value.
+envelope: F_Schlick is tighter than the GLSL 4.60 envelope: the sum above counts u, round to
+  nearest's half ULP, per rounding, where GLSL leaves the rounding direction undefined (up to 1 ULP
+  each); so it is a claim about llvmpipe and lavapipe, not about GLSL; `--tolerance derived` holds
+  any conforming GPU (docs/derived.md, datasheet.csv's envelope_over_hand).
 */
 #ifndef FNC_F_SCHLICK
 #define FNC_F_SCHLICK

@@ -27,6 +27,10 @@ tolerance: G_SchlickGGX 8 ULP: 1 - k 0.5u (u = 2^-24), the product 1u, the non-n
   GLSL's 2.5 ULP division (5u): 6.5u, an ULP being at least u of the value. k_SchlickGGXDirect
   2 ULP: r + 1 0.5u, its square 1.5u, the scaling exact. k_SchlickGGXIBL 1 ULP: one product (0.5u)
   and an exact scaling.
+envelope: k_SchlickGGXDirect is tighter than the GLSL 4.60 envelope: its 2 ULP count round to
+  nearest, where GLSL leaves the rounding direction undefined and r + 1 and its square may each be 1
+  ULP off; so it is a claim about llvmpipe and lavapipe, not about GLSL; `--tolerance derived` holds
+  any conforming GPU (docs/derived.md, datasheet.csv's envelope_over_hand).
 */
 #ifndef FNC_G_SCHLICKGGX
 #define FNC_G_SCHLICKGGX

@@ -35,6 +35,11 @@ tolerance: relative 7.9e-4 per channel (harness/library/tolerances_brdf.hpp), fr
   view's horizon the result jumps to 0 (G / (4 NoV NoL) has a finite limit as NoV -> 0), so float
   and double may disagree by the whole value; an F0 = 0 channel is exactly 0 at VoH = 1 and
   (12u)^5 times D G / (4 NoV NoL) after rounding.
+envelope: cookTorrance is tighter than the GLSL 4.60 envelope at its widest: the conditioning above
+  takes NoH, NoV and NoL as a round-to-nearest float computes them, where GLSL allows D's divisions
+  2.5 ULP, the normalisations' inversesqrt 2 ULP and either rounding direction; so it is a claim
+  about llvmpipe and lavapipe, not about GLSL; `--tolerance derived` holds any conforming GPU
+  (docs/derived.md, datasheet.csv's envelope_over_hand).
 */
 #ifndef FNC_COOKTORRANCE
 #define FNC_COOKTORRANCE

@@ -25,6 +25,10 @@ tolerance: cubeFaceToDir abs 1e-6 (a normalisation of components at most 1); dir
   (four atan terms of up to 1 cancel down to the texel's 4 / size^2; GLSL leaves atan's precision
   open and llvmpipe's is 7e-6 relative, so the error is absolute, 4 * 7e-6; a CPU's is 3e-7). The
   pipeline divides sums of these by sums of these, where the errors largely cancel.
+envelope: cubeTexelSolidAngle is tighter than the envelope under atan's 4096 ULP (the Vulkan
+  environment's; GLSL leaves atan open), which is all of its width; so it is a claim about llvmpipe
+  and lavapipe, not about GLSL; `--tolerance derived` holds any conforming GPU (docs/derived.md,
+  datasheet.csv's envelope_over_hand).
 */
 #ifndef FNC_CUBEFACETODIR
 #define FNC_CUBEFACETODIR

@@ -18,6 +18,10 @@ guards:
 tolerance: dirToEquirect abs 1e-5 (atan: not bounded by GLSL 4.50 section 4.7.1; llvmpipe's is
   7e-6 relative, over 2 pi and pi of results below 1, plus safenormalize's 1e-6); equirectToDir
   abs 2e-6 (sin and cos of angles within [-pi, pi], products of values at most 1).
+envelope: dirToEquirect is tighter than the envelope under atan's 4096 ULP (the Vulkan
+  environment's; GLSL leaves atan open), and equirectToDir than the one under sin and cos's 2^-11;
+  so both are a claim about llvmpipe and lavapipe, not about GLSL; `--tolerance derived` holds any
+  conforming GPU (docs/derived.md, datasheet.csv's envelope_over_hand).
 */
 #ifndef FNC_DIRTOEQUIRECT
 #define FNC_DIRTOEQUIRECT

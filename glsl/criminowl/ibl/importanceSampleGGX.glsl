@@ -36,6 +36,10 @@ tolerance: abs 2e-6 per component of H (sqrt of a ratio: 2.5 ULP division and sq
   cos of 2 pi Xi.x are not bounded by GLSL 4.50 section 4.7.1, llvmpipe measures under 1 ULP);
   pdfGGX relative 1e-5 (D_GGX_Perceptual's and one division); tangentToWorld abs 4e-6 (two safenormalizes
   and a 3-term sum).
+envelope: importanceSampleGGX is far tighter than the envelope under the Vulkan environment's 2^-11
+  for sin and cos (GLSL itself leaves them open), which is nearly all of its width; so it is a claim
+  about llvmpipe and lavapipe, not about GLSL; `--tolerance derived` holds any conforming GPU
+  (docs/derived.md, datasheet.csv's envelope_over_hand).
 */
 #ifndef FNC_IMPORTANCESAMPLEGGX
 #define FNC_IMPORTANCESAMPLEGGX

@@ -27,6 +27,10 @@ guards:
 tolerance: abs 2e-5 on A and B (each term is a few products, a 2.5 ULP division and
   importanceSampleGGX's 2e-6, all relative to terms of about 1; the mean of n such terms keeps
   that relative error; registered for NoV >= 0.05, where G_Vis stays below 10).
+envelope: integrateBRDF is tighter than the envelope under sin and cos's 2^-11 (the Vulkan
+  environment's, in importanceSampleGGX; GLSL leaves them open), which is nearly all of its width;
+  so it is a claim about llvmpipe and lavapipe, not about GLSL; `--tolerance derived` holds any
+  conforming GPU (docs/derived.md, datasheet.csv's envelope_over_hand).
 */
 #ifndef FNC_INTEGRATEBRDF
 #define FNC_INTEGRATEBRDF

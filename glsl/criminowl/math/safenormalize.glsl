@@ -21,6 +21,11 @@ tolerance: 16 ULP per component: v / m 5u (GLSL's 2.5 ULP division, u = 2^-24), 
   the product 0.5u: 15.5u; an ULP is at least u of the value. For components of at most 1 that is
   at most 1e-6 absolute. Components far below the largest can differ more on a GPU that flushes
   denormals (only for |v| spread over 2^126).
+envelope: safenormalize is tighter than the GLSL 4.60 envelope: the sum above counts u, round to
+  nearest's half ULP, per rounding, where GLSL leaves the rounding direction undefined (up to 1 ULP
+  each), and its inversesqrt feeds a 2.5 ULP division whose error the envelope follows through every
+  component; so it is a claim about llvmpipe and lavapipe, not about GLSL; `--tolerance derived`
+  holds any conforming GPU (docs/derived.md, datasheet.csv's envelope_over_hand).
 */
 #ifndef FNC_SAFENORMALIZE
 #define FNC_SAFENORMALIZE

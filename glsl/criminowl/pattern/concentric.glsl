@@ -21,6 +21,11 @@ guards:
 tolerance: abs 1e-4 over the checked domain (|p| <= 4 per component, fuzz >= 0.05): r is off by
   2.5 ULP of r <= 5.7 (1.2e-6) and the wrap by 0.5 ULP more, the ramp slope is at most
   1.5 / fuzz = 30, so 4.3e-5, plus spte's own.
+envelope: concentric is tighter than the GLSL 4.60 envelope at its widest (near |p| = 4, a fuzz of
+  0.05): r's error above counts round to nearest, and GLSL's undefined rounding direction and sqrt
+  as 1 / inversesqrt add to it; so it is a claim about llvmpipe and lavapipe, not about GLSL;
+  `--tolerance derived` holds any conforming GPU (docs/derived.md, datasheet.csv's
+  envelope_over_hand).
 */
 #ifndef FNC_CONCENTRIC
 #define FNC_CONCENTRIC
