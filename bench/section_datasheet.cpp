@@ -74,8 +74,9 @@ std::string topic_of(const h::FunctionSpec& spec) {
 // slower than float), at least 2^16.
 size_t half_samples(size_t samples) { return std::max(samples / 10, size_t(1) << 16); }
 
-// The derived columns' random samples: the mirror on bound::Derived costs 10 to 100 us a sample for
-// the noise and wood (hundreds of affine operations), so 2^16 (2^12 quick), plus the grid.
+// The derived columns' random samples: the mirror on bound::Derived runs hundreds of affine
+// operations a sample for the noise and wood (eye's few dozen take 3.4 us), so 2^16 (2^12 quick),
+// plus the grid.
 size_t derived_samples(bool quick) { return quick ? size_t(1) << 12 : size_t(1) << 16; }
 
 // Where the hand tolerance stands against the envelope (h::envelope_over_hand).

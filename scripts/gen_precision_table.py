@@ -17,6 +17,7 @@ import pathlib
 import re
 import sys
 
+from gen_functions import glsl_files
 from readme_block import update
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -98,6 +99,9 @@ def doc_envelopes():
     """function -> whether its GLSL doc block's `envelope:` field names it (the field that says its
     hand tolerance is tighter than the GLSL envelope), for every function a doc block's `name:` lists
     or its file defines."""
+    defined = {}  # file -> the functions it defines (gen_functions.py's reading of the library)
+    for name, file in glsl_files().items():
+        defined.setdefault(file, set()).add(name)
     named = {}
     for path in sorted((ROOT / "glsl" / "criminowl").rglob("*.glsl")):
         text = path.read_text()
@@ -107,8 +111,7 @@ def doc_envelopes():
             continue
         # the names the block lists and the functions the file defines
         names = {n.strip() for n in listed.group(1).split(",")}
-        names |= set(re.findall(r"^\s*(?:float|int|uint|bool|[iu]?vec[234]|mat[234])\s+([A-Za-z_]\w*)\s*\(",
-                                text, re.M))
+        names |= defined.get(path.relative_to(ROOT).as_posix(), set())
         field = re.search(r"^envelope: (.*?)(?=^\S|\Z)", block, re.M | re.S)
         for name in sorted(names):
             named[name] = bool(field and re.search(rf"\b{re.escape(name)}\b", field.group(1)))

@@ -580,7 +580,8 @@ std::string describe_shares(const std::vector<std::pair<std::string, double>>& s
     if (share < kCauseShare) break;
     text += (text.empty() ? "" : ", ") + name + " " + std::to_string(int(std::lround(share * 100))) + "%";
   }
-  return text.empty() ? "no one allowance alone (each under 5% of it)" : text;
+  return text.empty() ? "no one allowance alone (each under " + std::to_string(int(kCauseShare * 100)) + "% of it)"
+                      : text;
 }
 
 std::string describe_sample(const FunctionSpec& spec, const InputSet& inputs, size_t i) {
@@ -684,10 +685,12 @@ double envelope_over_hand(const FunctionSpec& spec, const InputSet& inputs, cons
       const size_t at = i * out_n + c;
       const double r = reference[at];
       if (!std::isfinite(r)) continue;
-      const double reach = std::max(envelope.hi[at] - r, r - envelope.lo[at]);
-      const double allowed =
-          std::max({hand.ulp * criminowl::bound::detail::float_ulp(r), hand.abs, hand.rel * std::fabs(r)});
-      if (std::isfinite(reach) && allowed > 0) worst = std::max(worst, std::max(reach, 0.0) / allowed);
+      const double reach = std::max({envelope.hi[at] - r, r - envelope.lo[at], 0.0});
+      if (!std::isfinite(reach)) continue;
+      // The reach in the tolerance's own units, as a sample's error is judged (infinite where the
+      // hand tolerance allows nothing, a relative bound at 0: left out).
+      const double over = hand.ratio(reach / criminowl::bound::detail::float_ulp(r), reach, reach / std::fabs(r));
+      if (std::isfinite(over)) worst = std::max(worst, over);
     }
   }
   return worst;

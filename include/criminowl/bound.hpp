@@ -732,19 +732,7 @@ class Affine {
     fresh += (slack + std::fabs(alpha * x.c_) + (y ? std::fabs(beta * y->c_) : 0.0)) * 0x1p-51;
     // Fold the smallest terms into the fresh one until they fit (keeping one slot for it): the
     // drop-th smallest magnitude by selection, then one pass.
-    if (n == kAffineTerms) {
-      // One too many, the common case: the first of the smallest goes (as the general rule below
-      // would take it), found in one pass.
-      int smallest = 0;
-      for (int m = 1; m < n; ++m)
-        if (std::fabs(coefs[m]) < std::fabs(coefs[smallest])) smallest = m;
-      fresh += std::fabs(coefs[smallest]);
-      for (int m = smallest + 1; m < n; ++m) {
-        ids[m - 1] = ids[m];
-        coefs[m - 1] = coefs[m];
-      }
-      --n;
-    } else if (n > kAffineTerms - 1) {
+    if (n > kAffineTerms - 1) {
       const int drop = n - (kAffineTerms - 1);
       double mags[2 * kAffineTerms];
       for (int m = 0; m < n; ++m) mags[m] = std::fabs(coefs[m]);

@@ -4,6 +4,7 @@
 // 1e-5 relative, which a loose hand tolerance lets through, is caught.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <iostream>
 
 #include "criminowl/math/constants.hpp"
@@ -113,6 +114,29 @@ TEST_CASE("derived: the widest envelope names the allowance that makes it", "[ha
     CHECK(what.find("sin/cos") == std::string::npos);
     CHECK(what.find("atan") == std::string::npos);
   }
+}
+
+TEST_CASE("derived: a hand tolerance is measured against the envelope's reach", "[harness][derived]") {
+  FunctionSpec spec = library_registry().get("smoothpulse");
+  InputOptions options;
+  options.random = 2000;
+  const InputSet inputs = make_inputs(spec, options);
+  const Envelope envelope = derive_envelope(spec, inputs);
+  const auto reference = evaluate(spec, Backend::Cpu64, inputs, nullptr);
+  // The farthest reach from cpu64 over the checked decided samples, computed here directly.
+  double reach = 0;
+  for (size_t i = 0; i < inputs.size(); ++i)
+    if (inputs.kinds[i] != SampleKind::Extreme && envelope.flags[i] == 0)
+      reach = std::max({reach, envelope.hi[i] - reference[i], reference[i] - envelope.lo[i]});
+  REQUIRE(reach > 0);
+  const double abs = 1e-6;
+  CHECK(envelope_over_hand(spec, inputs, reference, envelope, Tolerance::absolute(abs, "test")) ==
+        Approx(reach / abs).epsilon(1e-12));
+  // smoothpulse's own abs 3e-6 is looser than the envelope, a bound of 1e-9 far tighter.
+  CHECK(envelope_over_hand(spec, inputs, reference, envelope, spec.error_tolerance) < 1);
+  CHECK(envelope_over_hand(spec, inputs, reference, envelope, Tolerance::absolute(1e-9, "test")) > 100);
+  // A tolerance with no bound has nothing to measure.
+  CHECK(envelope_over_hand(spec, inputs, reference, envelope, Tolerance::derived()) == -1);
 }
 
 TEST_CASE("derived: the whole library passes on gl and gl-frag", "[harness][derived][gpu]") {
