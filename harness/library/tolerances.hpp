@@ -30,4 +30,18 @@ constexpr double kConcentricAbs = 1e-4;
 // wrapped distance is off by about 2.6e-5, times the slope 1.5 / fuzz <= 30.
 constexpr double kEyeAbs = 1e-3;
 
+// The filtered patterns (box filter over a footprint). A window inside a ramp: safesmoothstep's
+// error plus the correction's few ULP; across an edge: the filtered slope (at most that of the
+// ramp) times the offsets' 0.5 ULP, and about 8 ULP of the result for the pieces and the division.
+constexpr double kFilteredSmoothstepAbs = 3e-6;
+// Two filtered steps and an exact subtraction.
+constexpr double kFilteredSmoothpulseAbs = 6e-6;
+// The trains, the rings and the eye: the filtered slope is at most the unfiltered one, so the
+// unfiltered derivations hold (the wrapped x, d, r, the powers off as before); the pieces, the
+// mean and the remainder's weight add filteredsmoothstep's 3e-6 at most, inside their margins.
+constexpr double kFilteredSmoothpulsetrainAbs = kSmoothpulsetrainAbs;
+constexpr double kFilteredSpteAbs = kSpteAbs;
+constexpr double kFilteredConcentricAbs = kConcentricAbs;
+constexpr double kFilteredEyeAbs = kEyeAbs;
+
 }  // namespace criminowl::harness::tol
