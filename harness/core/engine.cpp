@@ -713,9 +713,12 @@ double max_abs_difference(const FunctionSpec& spec, const InputSet& inputs, cons
 }  // namespace
 
 namespace {
-// The GL path against the Vulkan path, sample by sample (see DifferentialRow).
+// The GL path against the Vulkan path, sample by sample (see DifferentialRow). Under an envelope
+// tolerance (Tolerance::derived()) two paths disagree beyond it where either lies outside the
+// sample's envelope: a difference the GLSL rules allow both is no disagreement.
 DifferentialRow compare_paths(const FunctionSpec& spec, const InputSet& inputs, Backend a, Backend b,
-                              const std::vector<double>& out_a, const std::vector<double>& out_b) {
+                              const std::vector<double>& out_a, const std::vector<double>& out_b,
+                              const Envelope* envelope) {
   const size_t out_n = size_t(spec.output_components());
   const Tolerance& tolerance = spec.error_tolerance;
   const bool integer = spec.result.kind != ScalarKind::Float;
@@ -754,7 +757,13 @@ DifferentialRow compare_paths(const FunctionSpec& spec, const InputSet& inputs, 
       if (abs > row.max_abs) largest = i;
       row.max_abs = std::max(row.max_abs, abs);
       row.max_ulp = std::max(row.max_ulp, ulp);
-      if (abs > 0 && !tolerance.accepts(ulp, abs, rel)) beyond = true;
+      if (envelope) {
+        const size_t at = i * out_n + c;
+        const double lo = envelope->lo[at], hi = envelope->hi[at];
+        if (abs > 0 && !(x >= lo && x <= hi && y >= lo && y <= hi) && !tolerance.accepts(ulp, abs, rel)) beyond = true;
+      } else if (abs > 0 && !tolerance.accepts(ulp, abs, rel)) {
+        beyond = true;
+      }
     }
     row.differing += differs;
     if (!beyond) continue;
@@ -840,7 +849,8 @@ std::vector<CheckRow> check(const std::vector<const FunctionSpec*>& functions, c
       rows.push_back(std::move(row));
     }
     if (gl_side) {
-      DifferentialRow d = compare_paths(*spec, inputs, *gl_side, Backend::Vk, gl_out, vk_out);
+      DifferentialRow d =
+          compare_paths(*spec, inputs, *gl_side, Backend::Vk, gl_out, vk_out, envelope ? &*envelope : nullptr);
       d.a_max_abs = gl_error;
       d.b_max_abs = vk_error;
       differential->push_back(std::move(d));

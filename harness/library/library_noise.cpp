@@ -7,6 +7,9 @@
 #include <cmath>
 
 #include "criminowl/noise/fbm.hpp"
+#include "criminowl/noise/fbmd.hpp"
+#include "criminowl/noise/gradientnoised.hpp"
+#include "criminowl/noise/turbulenced.hpp"
 #include "criminowl/noise/gradientnoise.hpp"
 #include "criminowl/noise/slicednoise.hpp"
 #include "criminowl/noise/strands.hpp"
@@ -91,6 +94,48 @@ void register_noise(Registry& registry) {
           .tolerance(Tolerance::absolute(tol::kFbmAbs,
                                          "octave coordinates off 3.47e-4 of a cell (finest within 256), slope 3.615"));
   registry.add(octave_extremes(fbm));
+
+  registry.add(define<glm::vec4(glm::vec3)>("gradientnoised", "criminowl/noise/gradientnoised.glsl", {"p"},
+                                            [](auto p) { return criminowl::gradientnoised(p); })
+                   .describe("gradientnoise and its analytic gradient: (n, dn/dx, dn/dy, dn/dz)")
+                   .domain({{-kNoiseBox, kNoiseBox}, {-kNoiseBox, kNoiseBox}, {-kNoiseBox, kNoiseBox}})
+                   .extreme("lattice point", {3, -7, 12})
+                   .extreme("just below a lattice point (f rounds to 1)", {-1e-30, 5, -1e-30})
+                   .extreme("one period out", {65536.5, -65535.5, 131072.25})
+                   .extreme("mixed FLT_MAX", {kFltMaxD, -kFltMaxD, 0.5})
+                   .result_range(-4, 4)
+                   .tolerance(Tolerance::absolute(tol::kGradientnoisedAbs,
+                                                  "value 2e-5; gradient: three lerps' fades and one fade derivative")));
+
+  FunctionSpec fbmd =
+      define<glm::vec4(glm::vec3, float, float, float)>("fbmd", "criminowl/noise/fbmd.glsl",
+                                                        {"p", "octaves", "lacunarity", "gain"},
+                                                        [](auto p, auto octaves, auto lacunarity, auto gain) {
+                                                          return criminowl::fbmd(p, octaves, lacunarity, gain);
+                                                        })
+          .describe("fbm and its analytic gradient (each octave's times its frequency)")
+          .domain({{-kNoiseBox, kNoiseBox}, {-kNoiseBox, kNoiseBox}, {-kNoiseBox, kNoiseBox}, {0, 8}, {1, 2}, {0, 1}})
+          .canonicalize(limit_finest_octave)
+          .tolerance(Tolerance::absolute(tol::kFbmdAbs,
+                                         "octave coordinates off (i + 1) 256 u cells, times 3 axes, "
+                                         "curvature 40 and frequency <= 128"));
+  registry.add(octave_extremes(fbmd));
+
+  FunctionSpec turbulenced =
+      define<glm::vec4(glm::vec3, float, float, float)>("turbulenced", "criminowl/noise/turbulenced.glsl",
+                                                        {"p", "octaves", "lacunarity", "gain"},
+                                                        [](auto p, auto octaves, auto lacunarity, auto gain) {
+                                                          return criminowl::turbulenced(p, octaves, lacunarity, gain);
+                                                        })
+          .describe("turbulence and its analytic gradient (sign(n) dn per octave; 0 on n = 0)")
+          .domain({{-kNoiseBox, kNoiseBox}, {-kNoiseBox, kNoiseBox}, {-kNoiseBox, kNoiseBox}, {0, 8}, {1, 2}, {0, 1}})
+          .canonicalize(limit_finest_octave)
+          // A float and a double n of opposite signs near an octave's zero surface flip that
+          // octave's gradient: no absolute bound holds there, the envelope does (it keeps both
+          // signs where n's envelope straddles 0).
+          .tolerance(
+              Tolerance::derived("the GLSL envelope: both signs of an octave's gradient where its n straddles 0"));
+  registry.add(octave_extremes(turbulenced));
 
   FunctionSpec turbulence =
       define<float(glm::vec3, float, float, float)>("turbulence", "criminowl/noise/turbulence.glsl",

@@ -22,6 +22,16 @@ constexpr double kGradientnoiseAbs = 2e-5;
 constexpr double kFbmAbs = 1.3e-3;
 // fbm's bound: |.| is 1-Lipschitz.
 constexpr double kTurbulenceAbs = 1.3e-3;
+// gradientnoised: the value's kGradientnoiseAbs; each gradient component through three lerps whose
+// fades are off by 1.15e-6 on differences <= 2 (7e-6), and one fade derivative (<= 1.875, 8 ULP
+// off) times a corner difference <= 4 (3.6e-6): 1.1e-5, doubled for the GPU's contraction.
+constexpr double kGradientnoisedAbs = 4e-5;
+// fbmd's gradient on its checked domain (octaves <= 8, lacunarity <= 2: frequencies <= 128; the
+// finest octave within 256 cells): octave i's coordinate is off by (i + 1) u 256 cells per axis at
+// most (u = 2^-24), which moves its gradient by 3 axes times the noise's curvature (<= 40 per cell,
+// tests/noise/fbmd_test.cpp bounds it) times the frequency: 3 * 40 * 8 * 256 u * 128 = 0.23 at the
+// finest octave, and the weighted mean of the octaves is at most the finest's. The value is fbm's.
+constexpr double kFbmdAbs = 0.25;
 // fbm at lacunarity 2 (exact scaling), |p| <= 8: one rounding per octave coordinate, weighted by
 // 2^-i: 588 u = 3.5e-5 of a cell, times kNoiseSlope, plus kGradientnoiseAbs: 1.48e-4; times the
 // ramp's slope 1.5 / fuzz <= 15 (fuzz >= 0.1), plus safesmoothstep's 1.5e-6.

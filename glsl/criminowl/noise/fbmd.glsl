@@ -1,0 +1,48 @@
+/*
+name: fbmd
+description: fbm with its analytic gradient: vec4(fbm, d/dx, d/dy, d/dz). The value is fbm's, the
+  same operations in the same order; the gradient is the same weighted mean of the octaves'
+  gradients, each times its frequency (the chain rule through p * frequency + offset):
+    grad fbm = sum(w_i frequency_i grad n_i(p frequency_i + o_i)) / max(sum w_i, 1)
+  The weights do not depend on p, so a fractional octave count fades the last octave's gradient in
+  with its value.
+use: vec4 fbmd(vec3 p, float octaves, float lacunarity, float gain)
+reference: fbm (Ebert et al. 2003, "Texturing & Modeling", ch. 2); gradientnoised for each octave
+guards: fbm's.
+tolerance: value abs 1.3e-3 as fbm; gradient (tol::kFbmdGradientRel) relative to the gradient's
+  scale, the largest frequency times the noise's slope: octave i's coordinate is off by fbm's
+  3.47e-4 of a cell, which moves its gradient by that times the noise's second derivative (at most
+  kNoiseCurvature = 40 per cell, tests/noise/fbmd_test.cpp measures it), so 1.4e-2 of a cell's slope
+  at the finest octave's frequency; gradientnoised's 4e-5 per octave is below that.
+*/
+#ifndef FNC_FBMD
+#define FNC_FBMD
+
+#include "criminowl/math/constants.glsl"
+#include "criminowl/noise/fbm.glsl"
+#include "criminowl/noise/gradientnoised.glsl"
+
+vec4 fbmd(vec3 p, float octaves, float lacunarity, float gain) {
+  float n = clamp(octaves, 0.0, float(kNoiseMaxOctaves));
+  float l = clamp(lacunarity, 1.0, kNoiseMaxLacunarity);
+  float g = clamp(gain, 0.0, 1.0);
+  float sum = 0.0;
+  vec3 gradient = vec3(0.0);
+  float weights = 0.0;
+  float amplitude = 1.0;
+  float frequency = 1.0;
+  for (int i = 0; i < kNoiseMaxOctaves; ++i) {
+    if (float(i) >= n) break;
+    float w = amplitude * min(n - float(i), 1.0);
+    vec4 octave = gradientnoised(p * frequency + float(i) * kNoiseOctaveOffset);
+    sum += w * octave.x;
+    gradient += (w * frequency) * octave.yzw;
+    weights += w;
+    amplitude *= g;
+    frequency = min(frequency * l, kFltMax);
+  }
+  float norm = max(weights, 1.0);
+  return vec4(sum / norm, gradient / norm);
+}
+
+#endif

@@ -1,0 +1,47 @@
+/*
+name: turbulenced
+description: turbulence with its analytic gradient: vec4(turbulence, d/dx, d/dy, d/dz). The value
+  is turbulence's, the same operations in the same order; the gradient is fbmd's with each octave's
+  gradient times the sign of its noise (d|n| = sign(n) dn). Where an octave's noise is exactly 0,
+  |n| has a kink and no derivative: there the octave contributes 0, the mean of the two one-sided
+  derivatives (+-dn), which is also what a symmetric difference across the kink tends to. The kink
+  is a set of measure 0 (the noise's zero surfaces); next to it the gradient jumps by
+  2 w frequency |dn| / sum w, as turbulence's creases do.
+use: vec4 turbulenced(vec3 p, float octaves, float lacunarity, float gain)
+reference: turbulence (Perlin 1985, "An Image Synthesizer"); gradientnoised for each octave
+guards: turbulence's; sign(0) = 0 at the kink.
+tolerance: value as turbulence; gradient as fbmd (tol::kFbmdGradientRel), away from the zero
+  surfaces, where a rounding of n can flip the sign and the gradient by 2 w frequency |dn| / sum w.
+*/
+#ifndef FNC_TURBULENCED
+#define FNC_TURBULENCED
+
+#include "criminowl/math/constants.glsl"
+#include "criminowl/noise/fbm.glsl"
+#include "criminowl/noise/gradientnoised.glsl"
+
+vec4 turbulenced(vec3 p, float octaves, float lacunarity, float gain) {
+  float n = clamp(octaves, 0.0, float(kNoiseMaxOctaves));
+  float l = clamp(lacunarity, 1.0, kNoiseMaxLacunarity);
+  float g = clamp(gain, 0.0, 1.0);
+  float sum = 0.0;
+  vec3 gradient = vec3(0.0);
+  float weights = 0.0;
+  float amplitude = 1.0;
+  float frequency = 1.0;
+  for (int i = 0; i < kNoiseMaxOctaves; ++i) {
+    if (float(i) >= n) break;
+    float w = amplitude * min(n - float(i), 1.0);
+    vec4 octave = gradientnoised(p * frequency + float(i) * kNoiseOctaveOffset);
+    float side = octave.x > 0.0 ? 1.0 : (octave.x < 0.0 ? -1.0 : 0.0);
+    sum += w * abs(octave.x);
+    gradient += (w * frequency * side) * octave.yzw;
+    weights += w;
+    amplitude *= g;
+    frequency = min(frequency * l, kFltMax);
+  }
+  float norm = max(weights, 1.0);
+  return vec4(sum / norm, gradient / norm);
+}
+
+#endif
