@@ -110,13 +110,33 @@ std::vector<Table> render_section(Context& context) {
            std::to_string(width) + " x " + std::to_string(height) + " with " + std::to_string(msaa) +
            "x MSAA; frame time: the draw, glFinish-bracketed, median of " + std::to_string(repeats) +
            " after a warm-up frame (min..max). live_over_baked: live frame time / this frame time (> 1: the bake is "
-           "faster). Error against the live frame in display sRGB [0, 1] (ACES tone map), over the pixels the owl "
+           "faster). live: the wood's gradient analytic (woodd, the default); live (7 taps): by central differences "
+           "(--wood-gradient taps), its error against the analytic frame. Error against the live frame in display sRGB "
+           "[0, 1] (ACES tone map), over the pixels the owl "
            "covers: PSNR, mean and max abs (max also in 8-bit steps).";
   t.columns = {"texture", "resolution",      "format",  "layout",   "mib",     "frame_ms",     "min_ms",
                "max_ms",  "live_over_baked", "psnr_db", "mean_abs", "max_abs", "max_abs_8bit", "bake_s"};
   t.add({"live", "-", "-", "-", "0", num(live.time.median * 1e3, 4), num(live.time.min * 1e3, 4),
          num(live.time.max * 1e3, 4), "1", "inf", "0", "0", "0", "-"});
   context.figures["render:live_ms"] = live.time.median * 1e3;
+
+  // The live wood's gradient by seven central-difference taps (the path before woodd), against
+  // the analytic default: its frame time and how far its picture is from the analytic one.
+  options.wood_gradient = h::WoodGradient::Taps;
+  owl.prepare(options, params, say);
+  const Frame taps = frame();
+  options.wood_gradient = h::WoodGradient::Analytic;
+  {
+    const ImageError e = image_error(live.linear, live.display, taps.linear, taps.display);
+    const double ratio = live.time.median / taps.time.median;
+    t.add({"live (7 taps)", "-", "-", "-", "0", num(taps.time.median * 1e3, 4), num(taps.time.min * 1e3, 4),
+           num(taps.time.max * 1e3, 4), num(ratio, 3), num(e.psnr, 4), num(e.mean_abs, 3), num(e.max_abs, 3),
+           num(e.max_abs * 255.0, 3), "-"});
+    progress("render", "live with 7 taps: " + num(taps.time.median * 1e3, 4) + " ms (analytic/taps " + num(ratio, 3) +
+                           "), mean abs " + num(e.mean_abs, 3) + " from the analytic frame");
+    context.figures["render:live_taps_ms"] = taps.time.median * 1e3;
+    context.figures["render:live_analytic_over_taps"] = ratio;
+  }
 
   struct Best {
     double mib = std::numeric_limits<double>::infinity();

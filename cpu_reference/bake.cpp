@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "criminowl/wood/wood.hpp"
+#include "criminowl/wood/woodd.hpp"
 
 namespace criminowl::cpu_reference {
 
@@ -16,13 +17,18 @@ glm::vec3 voxel_position(const owl::BakeSettings& s, glm::ivec3 voxel) {
   return s.bounds.lo + t * (s.bounds.hi - s.bounds.lo);
 }
 
+glm::dvec3 live_gradient(const WoodParams& wood, glm::dvec3 p, const owl::ChipEyeBias& chips) {
+  const glm::dvec4 hd = woodd(p, owl::owl_wood_params(wood, p, chips));
+  return {hd.y, hd.z, hd.w};
+}
+
 glm::dvec4 albedo_height_texel(const WoodParams& wood, glm::vec3 p, const owl::ChipEyeBias& chips) {
   const glm::dvec4 w = owl::owl_wood(glm::dvec3(p), wood, chips);
   return {w.x, w.y, w.z, 0.5 + 0.5 * w.w};
 }
 
-glm::dvec4 gradient_texel(const WoodParams& wood, glm::vec3 p, glm::vec3 step, const owl::ChipEyeBias& chips) {
-  const glm::dvec3 g = owl::owl_wood_gradient<double>(p, step, wood, chips);
+glm::dvec4 gradient_texel(const WoodParams& wood, glm::vec3 p, const owl::ChipEyeBias& chips) {
+  const glm::dvec3 g = live_gradient(wood, glm::dvec3(p), chips);
   const double magnitude = glm::length(g);
   const glm::dvec3 direction = magnitude > 0 ? g / magnitude : glm::dvec3(0);
   return {0.5 + 0.5 * direction.x, 0.5 + 0.5 * direction.y, 0.5 + 0.5 * direction.z,
@@ -37,15 +43,6 @@ glm::dvec3 decode_gradient(const glm::dvec4& texel) {
   return length > 0 ? direction / length * magnitude : glm::dvec3(0);
 }
 
-glm::dvec3 live_gradient(const WoodParams& wood, glm::dvec3 p, const owl::ChipEyeBias& chips) {
-  constexpr double h = 1e-4;
-  const auto height = [&](glm::dvec3 q) { return owl::owl_wood(q, wood, chips).w; };
-  return glm::dvec3(height(p + glm::dvec3(h, 0, 0)) - height(p - glm::dvec3(h, 0, 0)),
-                    height(p + glm::dvec3(0, h, 0)) - height(p - glm::dvec3(0, h, 0)),
-                    height(p + glm::dvec3(0, 0, h)) - height(p - glm::dvec3(0, 0, h))) /
-         (2 * h);
-}
-
 CpuVolume bake_wood(const owl::BakeSettings& s, unsigned threads) {
   CpuVolume volume;
   volume.resolution = s.resolution;
@@ -54,7 +51,6 @@ CpuVolume bake_wood(const owl::BakeSettings& s, unsigned threads) {
   if (s.gradient) volume.gradient.resize(count);
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   volume.threads = threads;
-  const glm::vec3 step = (s.bounds.hi - s.bounds.lo) / glm::vec3(s.resolution);
 
   const auto start = std::chrono::steady_clock::now();
   std::atomic<int> next_slice{0};
@@ -65,7 +61,7 @@ CpuVolume bake_wood(const owl::BakeSettings& s, unsigned threads) {
           const glm::vec3 p = voxel_position(s, {x, y, z});
           const size_t i = volume.index(x, y, z);
           volume.albedo_height[i] = albedo_height_texel(s.wood, p, s.chips);
-          if (s.gradient) volume.gradient[i] = gradient_texel(s.wood, p, step, s.chips);
+          if (s.gradient) volume.gradient[i] = gradient_texel(s.wood, p, s.chips);
         }
       }
     }

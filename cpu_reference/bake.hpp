@@ -32,16 +32,14 @@ glm::vec3 voxel_position(const owl::BakeSettings& settings, glm::ivec3 voxel);
 
 // The two texels at p (float inputs, double evaluation), as the shader computes them.
 glm::dvec4 albedo_height_texel(const WoodParams& wood, glm::vec3 p, const owl::ChipEyeBias& chips = {});
-glm::dvec4 gradient_texel(const WoodParams& wood, glm::vec3 p, glm::vec3 step, const owl::ChipEyeBias& chips = {});
+glm::dvec4 gradient_texel(const WoodParams& wood, glm::vec3 p, const owl::ChipEyeBias& chips = {});
 
 // The gradient a texel 1 encodes: direction (0.5 + 0.5 g/|g|) and magnitude |g| / (|g| + 8).
 glm::dvec3 decode_gradient(const glm::dvec4& texel);
 
-// The live height's gradient at p, the reference the baked gradient is measured against: central
-// differences in double with a step of 1e-4 object units. The default wood's finest octave (the
-// scratches': frequency 24, 4 octaves, period 1/192) is 50 steps long, so the truncation error,
-// (2 pi f h)^2 / 6 relative for a sine of frequency f, stays below 3e-4 there and far below for
-// the coarser layers, while double rounding over 1e-4 stays near 1e-12 relative.
+// The live height's gradient at p, what the live fragment stage shades with by default and the
+// reference the baked gradient is measured against: woodd's analytic gradient in double, the chip
+// cap biased at p (tests/wood/woodd_test.cpp checks it against central differences).
 glm::dvec3 live_gradient(const WoodParams& wood, glm::dvec3 p, const owl::ChipEyeBias& chips = {});
 
 // glsl/criminowl/owl/bake_wood.glsl's kBakeGradientScale.

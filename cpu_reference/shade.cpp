@@ -5,6 +5,7 @@
 
 #include "cpu_reference/bake.hpp"
 #include "criminowl/color/tonemapACES.hpp"
+#include "criminowl/wood/woodd.hpp"
 #include "criminowl/geometry/eyeDisplacement.hpp"
 #include "criminowl/ibl/cubeFaceToDir.hpp"
 #include "criminowl/math/safenormalize.hpp"
@@ -111,8 +112,15 @@ glm::dvec3 shade_pixel(const ShadeScene& scene, const owl::RenderParams& params,
     gradient = decode_gradient(sample_dense(scene.bake_gradient, scene.bake, in.rest_position));
   } else {
     owl::ChipEyeBias chips{scene.eyes, sh.chip_eye_bias, sh.chip_eye_reach};
-    albedo_height = owl::owl_wood(rest_position, params.wood, chips);
-    gradient = owl::owl_wood_gradient<double>(in.rest_position, glm::vec3(scene.live_step), params.wood, chips);
+    if (scene.analytic_gradient) {
+      dvec3 albedo;
+      const glm::dvec4 hd = woodd(rest_position, owl::owl_wood_params(params.wood, rest_position, chips), albedo);
+      albedo_height = glm::dvec4(albedo, hd.x);
+      gradient = dvec3(hd.y, hd.z, hd.w);
+    } else {
+      albedo_height = owl::owl_wood(rest_position, params.wood, chips);
+      gradient = owl::owl_wood_gradient<double>(in.rest_position, glm::vec3(scene.live_step), params.wood, chips);
+    }
   }
 
   double displacement = 0;

@@ -24,6 +24,9 @@ struct ShadeScene {
   const owl::IblMaps* ibl = nullptr;
   std::vector<EyeFrame> eyes;  // the mesh's, at most 4
   float live_step = 0;         // OwlRenderer::live_step()
+  // Live wood's gradient: analytic (woodd, RenderOptions::wood_gradient's default) or by central
+  // differences of live_step (WoodGradient::Taps).
+  bool analytic_gradient = true;
   // Baked (dense) wood: the textures as read_volume returns them; empty for live wood.
   owl::BakeSettings bake;
   std::vector<float> bake_albedo_height, bake_gradient;

@@ -187,6 +187,10 @@ void add_scene_options(CLI::App& cmd, SceneArgs& args) {
   cmd.add_option("--env", args.env, "builtin, uniform:R,G,B, or an equirect HDR/EXR file")->capture_default_str();
   cmd.add_option("--texture", args.texture, "live (the wood evaluated per pixel) or baked (3D textures)")
       ->capture_default_str();
+  cmd.add_option("--wood-gradient", args.wood_gradient,
+                 "The live wood's height gradient (the bump): analytic (woodd, one evaluation) or taps (central "
+                 "differences, seven)")
+      ->capture_default_str();
   cmd.add_option("--layout", args.layout, "Baked layout: dense, or sparse (only the bricks the surface touches)")
       ->capture_default_str();
   cmd.add_option("--bake-res", args.bake_res, "Baked voxels per axis")

@@ -73,6 +73,12 @@ Scene resolve_scene(const SceneArgs& args) {
     o.texture = h::TextureSource::Baked;
   else
     throw UsageError("--texture: unknown source \"" + args.texture + "\" (expected live or baked)");
+  if (args.wood_gradient == "analytic")
+    o.wood_gradient = h::WoodGradient::Analytic;
+  else if (args.wood_gradient == "taps")
+    o.wood_gradient = h::WoodGradient::Taps;
+  else
+    throw UsageError("--wood-gradient: unknown gradient \"" + args.wood_gradient + "\" (expected analytic or taps)");
   if (args.layout != "dense" && args.layout != "sparse")
     throw UsageError("--layout: unknown layout \"" + args.layout + "\" (expected dense or sparse)");
   o.sparse = args.layout == "sparse";

@@ -20,6 +20,7 @@ struct SceneArgs {
   std::string params;  // FILE.json applied over the preset
   std::string env = "builtin";
   std::string texture = "live";
+  std::string wood_gradient = "analytic";  // live only: analytic (woodd) or taps (7 central-difference taps)
   std::string layout = "dense";
   int bake_res = 128;
   std::string bake_format = "rgba16f";

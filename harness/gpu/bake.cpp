@@ -36,7 +36,7 @@ void set_common_uniforms(const Program& program, const BakeSettings& settings) {
   glUniform3fv(program.uniform("uBoundsLo"), 1, &settings.bounds.lo.x);
   glUniform3fv(program.uniform("uBoundsHi"), 1, &settings.bounds.hi.x);
   glUniform3i(program.uniform("uResolution"), settings.resolution.x, settings.resolution.y, settings.resolution.z);
-  glUniform1i(program.uniform("uGradientTaps"), settings.gradient ? 7 : 1);
+  glUniform1i(program.uniform("uWithGradient"), settings.gradient ? 1 : 0);
   // glsl/criminowl/owl/owl_wood.glsl's chip bias and the eyes it reads (glsl/criminowl/owl/owl_eyes.glsl).
   const auto& chips = settings.chips;
   const int eyes = int(std::min<size_t>(chips.eyes.size(), 4));

@@ -54,33 +54,16 @@ struct DiscardRasterizer {
 
 }  // namespace
 
-TessPipeline::TessPipeline(const ShaderLibrary& library, const std::string& fragment_stage) {
+TessPipeline::TessPipeline(const ShaderLibrary& library, const std::string& fragment_stage,
+                           const std::string& fragment_define)
+    : library_(library), fragment_stage_(fragment_stage), current_define_(fragment_define) {
   GLint max_level = 0;
   glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &max_level);
   if (glGetError() != GL_NO_ERROR || max_level < 1)
     throw TessPipelineError(std::string(kWhat) + ": the GL context has no tessellation stages (GL 4.0 needed)");
-  std::vector<GLuint> stages = {compile(library, GL_VERTEX_SHADER, "programs/owl/owl.vert"),
-                                compile(library, GL_TESS_CONTROL_SHADER, "programs/owl/owl.tesc"),
-                                compile(library, GL_TESS_EVALUATION_SHADER, "programs/owl/owl.tese"),
-                                compile(library, GL_GEOMETRY_SHADER, "programs/owl/owl.geom")};
-  if (!fragment_stage.empty()) stages.push_back(compile(library, GL_FRAGMENT_SHADER, fragment_stage.c_str()));
-  program_ = Program(link_program(stages, kWhat, kTessVaryings));
+  current_ = &linked_.emplace(fragment_define, link(fragment_define)).first->second;
   vertex_program_ = Program(link_program({compile(library, GL_VERTEX_SHADER, "programs/owl/owl.vert")},
                                          std::string(kWhat) + " (vertex stage capture)", kVertexVaryings));
-  const char* const names[] = {"owlFlatTessellation", "owlPhongTessellation", "owlBlendTessellation"};
-  for (size_t i = 0; i < subroutines_.size(); ++i) {
-    subroutines_[i] = glGetSubroutineIndex(program_.id(), GL_TESS_EVALUATION_SHADER, names[i]);
-    if (subroutines_[i] == GL_INVALID_INDEX)
-      throw TessPipelineError(std::string(kWhat) + ": programs/owl/owl.tese has no subroutine " + names[i]);
-  }
-  // glUniformSubroutinesuiv sets every active subroutine uniform location of the stage at once.
-  GLint locations = 0;
-  glGetProgramStageiv(program_.id(), GL_TESS_EVALUATION_SHADER, GL_ACTIVE_SUBROUTINE_UNIFORM_LOCATIONS, &locations);
-  const GLint location = glGetSubroutineUniformLocation(program_.id(), GL_TESS_EVALUATION_SHADER, "uTessellation");
-  if (location < 0 || location >= locations)
-    throw TessPipelineError(std::string(kWhat) + ": programs/owl/owl.tese has no subroutine uniform uTessellation");
-  subroutine_uniforms_ = std::vector<GLuint>(size_t(locations), subroutines_[0]);
-  subroutine_location_ = size_t(location);
   glCreateVertexArrays(1, &vao_);
   glCreateBuffers(1, &indices_);
   glCreateBuffers(1, &morph_);
@@ -93,6 +76,51 @@ TessPipeline::TessPipeline(const ShaderLibrary& library, const std::string& frag
   glNamedFramebufferParameteri(framebuffer_, GL_FRAMEBUFFER_DEFAULT_WIDTH, 1);
   glNamedFramebufferParameteri(framebuffer_, GL_FRAMEBUFFER_DEFAULT_HEIGHT, 1);
   check_gl(std::string(kWhat) + ": creating the buffers");
+}
+
+TessPipeline::Linked TessPipeline::link(const std::string& define) const {
+  std::vector<GLuint> stages = {compile(library_, GL_VERTEX_SHADER, "programs/owl/owl.vert"),
+                                compile(library_, GL_TESS_CONTROL_SHADER, "programs/owl/owl.tesc"),
+                                compile(library_, GL_TESS_EVALUATION_SHADER, "programs/owl/owl.tese"),
+                                compile(library_, GL_GEOMETRY_SHADER, "programs/owl/owl.geom")};
+  if (!fragment_stage_.empty()) {
+    ShaderSource source = library_.load(fragment_stage_);
+    if (!define.empty()) {
+      // After the #version line, and #line 2 so that the file's own lines keep their numbers.
+      const size_t eol = source.text.find('\n');
+      if (eol == std::string::npos)
+        throw TessPipelineError(std::string(kWhat) + ": " + fragment_stage_ + " is one line");
+      source.text.insert(eol + 1, "#define " + define + "\n#line 2 0\n");
+    }
+    stages.push_back(
+        compile_shader(GL_FRAGMENT_SHADER, source,
+                       std::string(kWhat) + " (" + fragment_stage_ + (define.empty() ? "" : ", " + define) + ")"));
+  }
+  Linked l;
+  l.program = Program(link_program(stages, kWhat, kTessVaryings));
+  const char* const names[] = {"owlFlatTessellation", "owlPhongTessellation", "owlBlendTessellation"};
+  for (size_t i = 0; i < l.subroutines.size(); ++i) {
+    l.subroutines[i] = glGetSubroutineIndex(l.program.id(), GL_TESS_EVALUATION_SHADER, names[i]);
+    if (l.subroutines[i] == GL_INVALID_INDEX)
+      throw TessPipelineError(std::string(kWhat) + ": programs/owl/owl.tese has no subroutine " + names[i]);
+  }
+  // glUniformSubroutinesuiv sets every active subroutine uniform location of the stage at once.
+  GLint locations = 0;
+  glGetProgramStageiv(l.program.id(), GL_TESS_EVALUATION_SHADER, GL_ACTIVE_SUBROUTINE_UNIFORM_LOCATIONS, &locations);
+  const GLint location = glGetSubroutineUniformLocation(l.program.id(), GL_TESS_EVALUATION_SHADER, "uTessellation");
+  if (location < 0 || location >= locations)
+    throw TessPipelineError(std::string(kWhat) + ": programs/owl/owl.tese has no subroutine uniform uTessellation");
+  l.subroutine_uniforms = std::vector<GLuint>(size_t(locations), l.subroutines[0]);
+  l.subroutine_location = size_t(location);
+  return l;
+}
+
+void TessPipeline::select_fragment_define(const std::string& name) {
+  if (name == current_define_) return;
+  auto it = linked_.find(name);
+  if (it == linked_.end()) it = linked_.emplace(name, link(name)).first;
+  current_ = &it->second;
+  current_define_ = name;
 }
 
 TessPipeline::~TessPipeline() {
@@ -172,35 +200,36 @@ void TessPipeline::use(const TessSettings& s) const {
   if (s.eyes.size() > size_t(kOwlMaxEyes))
     throw TessPipelineError(std::string(kWhat) + ": " + std::to_string(s.eyes.size()) + " eyes, at most " +
                             std::to_string(kOwlMaxEyes) + " are supported");
-  const GLuint p = program_.id();
+  const Program& program = current_->program;
+  const GLuint p = program.id();
   glUseProgram(p);
-  glProgramUniform1i(p, program_.uniform("uVertexCount"), GLint(vertices_));
-  glProgramUniform1i(p, program_.uniform("uTargetCount"), GLint(targets_));
-  glProgramUniform1f(p, program_.uniform("uMorphBlend"), s.morph_blend);
-  glProgramUniform1f(p, program_.uniform("uMaxLevel"), s.max_level);
-  glProgramUniform1f(p, program_.uniform("uEyeExpand"), s.eye_expand);
-  glProgramUniform1i(p, program_.uniform("uEyeMaskRule"), s.eye_mask_rule ? 1 : 0);
-  glProgramUniform1f(p, program_.uniform("uPhongAlpha"), s.phong_alpha);
-  glProgramUniform1f(p, program_.uniform("uTessBlend"), s.tess_blend);
-  glProgramUniform1f(p, program_.uniform("uEyeFuzz"), s.pattern.fuzz);
-  glProgramUniform1f(p, program_.uniform("uEyeGap"), s.pattern.gap);
-  glProgramUniform1f(p, program_.uniform("uEyeThickness"), s.pattern.thickness);
-  glProgramUniform1f(p, program_.uniform("uEyeWarp"), s.pattern.warp);
-  glProgramUniform1f(p, program_.uniform("uEyeExponent"), s.pattern.exponent);
-  glProgramUniform1f(p, program_.uniform("uEyeDepth"), s.pattern.depth);
-  glProgramUniformMatrix4fv(p, program_.uniform("uObjectToClip"), 1, GL_FALSE, &s.object_to_clip[0][0]);
-  glProgramUniform1i(p, program_.uniform("uEyeCount"), GLint(s.eyes.size()));
+  glProgramUniform1i(p, program.uniform("uVertexCount"), GLint(vertices_));
+  glProgramUniform1i(p, program.uniform("uTargetCount"), GLint(targets_));
+  glProgramUniform1f(p, program.uniform("uMorphBlend"), s.morph_blend);
+  glProgramUniform1f(p, program.uniform("uMaxLevel"), s.max_level);
+  glProgramUniform1f(p, program.uniform("uEyeExpand"), s.eye_expand);
+  glProgramUniform1i(p, program.uniform("uEyeMaskRule"), s.eye_mask_rule ? 1 : 0);
+  glProgramUniform1f(p, program.uniform("uPhongAlpha"), s.phong_alpha);
+  glProgramUniform1f(p, program.uniform("uTessBlend"), s.tess_blend);
+  glProgramUniform1f(p, program.uniform("uEyeFuzz"), s.pattern.fuzz);
+  glProgramUniform1f(p, program.uniform("uEyeGap"), s.pattern.gap);
+  glProgramUniform1f(p, program.uniform("uEyeThickness"), s.pattern.thickness);
+  glProgramUniform1f(p, program.uniform("uEyeWarp"), s.pattern.warp);
+  glProgramUniform1f(p, program.uniform("uEyeExponent"), s.pattern.exponent);
+  glProgramUniform1f(p, program.uniform("uEyeDepth"), s.pattern.depth);
+  glProgramUniformMatrix4fv(p, program.uniform("uObjectToClip"), 1, GL_FALSE, &s.object_to_clip[0][0]);
+  glProgramUniform1i(p, program.uniform("uEyeCount"), GLint(s.eyes.size()));
   for (size_t i = 0; i < s.eyes.size(); ++i) {
     const EyeFrame& e = s.eyes[i];
     const std::string index = "[" + std::to_string(i) + "]";
-    glProgramUniform3fv(p, program_.uniform(("uEyeCentre" + index).c_str()), 1, &e.centre[0]);
-    glProgramUniform3fv(p, program_.uniform(("uEyeAxis" + index).c_str()), 1, &e.axis[0]);
-    glProgramUniform3fv(p, program_.uniform(("uEyeUp" + index).c_str()), 1, &e.up[0]);
-    glProgramUniform1f(p, program_.uniform(("uEyeRadius" + index).c_str()), e.radius);
+    glProgramUniform3fv(p, program.uniform(("uEyeCentre" + index).c_str()), 1, &e.centre[0]);
+    glProgramUniform3fv(p, program.uniform(("uEyeAxis" + index).c_str()), 1, &e.axis[0]);
+    glProgramUniform3fv(p, program.uniform(("uEyeUp" + index).c_str()), 1, &e.up[0]);
+    glProgramUniform1f(p, program.uniform(("uEyeRadius" + index).c_str()), e.radius);
   }
   // Subroutine uniforms are not program state: they are set after every glUseProgram.
-  std::vector<GLuint> selection = subroutine_uniforms_;
-  selection[subroutine_location_] = subroutines_[size_t(s.mode)];
+  std::vector<GLuint> selection = current_->subroutine_uniforms;
+  selection[current_->subroutine_location] = current_->subroutines[size_t(s.mode)];
   glUniformSubroutinesuiv(GL_TESS_EVALUATION_SHADER, GLsizei(selection.size()), selection.data());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(kMorphTargetsBinding), morph_);
   glBindVertexArray(vao_);

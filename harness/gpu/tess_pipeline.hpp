@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -45,7 +46,9 @@ class TessPipeline {
   // owl.geom lists them; set its uniforms through program()). Also links the vertex stage alone,
   // for capture_vertex_stage. Throws ShaderError with the mapped log, TessPipelineError without
   // tessellation support.
-  explicit TessPipeline(const ShaderLibrary& library, const std::string& fragment_stage = {});
+  // `fragment_define`: the first variant linked (see select_fragment_define).
+  explicit TessPipeline(const ShaderLibrary& library, const std::string& fragment_stage = {},
+                        const std::string& fragment_define = {});
   ~TessPipeline();
   TessPipeline(const TessPipeline&) = delete;
   TessPipeline& operator=(const TessPipeline&) = delete;
@@ -67,18 +70,34 @@ class TessPipeline {
   // The vertex stage's output for every vertex at this blend (rasterizer discarded).
   std::vector<MorphedVertex> capture_vertex_stage(float morph_blend) const;
 
-  GLuint program() const { return program_.id(); }
+  GLuint program() const { return current_->program.id(); }
+
+  // The fragment stage compiled with `#define NAME` after its #version line (empty: as written),
+  // linked on first use and kept: a renderer picks one path of its fragment stage at compile time
+  // (llvmpipe inlines every branch, and a fragment stage holding every path runs its cheapest one
+  // up to 1.8 times slower). Set the uniforms again after a switch: they are per program.
+  void select_fragment_define(const std::string& name);
+  const std::string& fragment_define() const { return current_define_; }
 
  private:
   void use(const TessSettings& settings) const;
   void draw_patches() const;
 
-  Program program_;
+  struct Linked {
+    Program program;
+    std::array<GLuint, 3> subroutines{};      // by TessMode
+    std::vector<GLuint> subroutine_uniforms;  // one per active subroutine uniform location
+    size_t subroutine_location = 0;           // uTessellation's
+  };
+  Linked link(const std::string& define) const;
+
+  const ShaderLibrary& library_;
+  std::string fragment_stage_;
+  std::map<std::string, Linked> linked_;  // by fragment define
+  const Linked* current_ = nullptr;
+  std::string current_define_;
   Program vertex_program_;
   GLuint vao_ = 0, indices_ = 0, morph_ = 0, feedback_ = 0, query_ = 0, written_query_ = 0, framebuffer_ = 0;
-  std::array<GLuint, 3> subroutines_{};      // by TessMode
-  std::vector<GLuint> subroutine_uniforms_;  // one per active subroutine uniform location
-  size_t subroutine_location_ = 0;           // uTessellation's
   size_t triangles_ = 0, vertices_ = 0, targets_ = 0;
 };
 

@@ -167,6 +167,9 @@ void validate_size(int width, int height) {
 }  // namespace
 
 std::string texture_source_name(TextureSource source) { return source == TextureSource::Live ? "live" : "baked"; }
+std::string wood_gradient_name(WoodGradient gradient) {
+  return gradient == WoodGradient::Analytic ? "analytic" : "taps";
+}
 
 float frame_at_time(double seconds, size_t targets) {
   if (targets <= 1 || !std::isfinite(seconds)) return 0.0f;
@@ -211,7 +214,7 @@ struct OwlRenderer::State {
 
   explicit State(const ShaderLibrary& lib)
       : library(lib),
-        pipeline(lib, "programs/owl/owl.frag"),
+        pipeline(lib, "programs/owl/owl.frag", "OWL_LIVE_ANALYTIC"),
         background(link_program(
             {compile_shader(GL_VERTEX_SHADER, lib.load("programs/owl/owl_background.vert"), "owl background"),
              compile_shader(GL_FRAGMENT_SHADER, lib.load("programs/owl/owl_background.frag"), "owl background")},
@@ -230,13 +233,7 @@ struct OwlRenderer::State {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    const GLuint p = pipeline.program();
-    glProgramUniform1i(p, glGetUniformLocation(p, "uIrradiance"), kIrradiance);
-    glProgramUniform1i(p, glGetUniformLocation(p, "uPrefiltered"), kPrefiltered);
-    glProgramUniform1i(p, glGetUniformLocation(p, "uBrdfLut"), kLut);
-    glProgramUniform1i(p, glGetUniformLocation(p, "uBakeAlbedo"), kBakeAlbedo);
-    glProgramUniform1i(p, glGetUniformLocation(p, "uBakeGradient"), kBakeGradient);
-    glProgramUniform1i(p, glGetUniformLocation(p, "uBakeIndirection"), kBakeIndirection);
+    set_sampler_units();
     glProgramUniform1i(background.id(), background.uniform("uPrefiltered"), kPrefiltered);
     check_gl("owl renderer: setting up the owl renderer");
   }
@@ -425,7 +422,26 @@ struct OwlRenderer::State {
   }
 
   // The fragment stage's uniforms and buffers: the texture source, the shading, the wood, the AO.
+  // The samplers' texture units, per program (each of the fragment stage's variants).
+  void set_sampler_units() {
+    const GLuint p = pipeline.program();
+    glProgramUniform1i(p, glGetUniformLocation(p, "uIrradiance"), kIrradiance);
+    glProgramUniform1i(p, glGetUniformLocation(p, "uPrefiltered"), kPrefiltered);
+    glProgramUniform1i(p, glGetUniformLocation(p, "uBrdfLut"), kLut);
+    glProgramUniform1i(p, glGetUniformLocation(p, "uBakeAlbedo"), kBakeAlbedo);
+    glProgramUniform1i(p, glGetUniformLocation(p, "uBakeGradient"), kBakeGradient);
+    glProgramUniform1i(p, glGetUniformLocation(p, "uBakeIndirection"), kBakeIndirection);
+  }
+
   void set_owl_uniforms(const FrameCamera& cam, const RenderParams& params, float rotation, bool display) {
+    // The fragment stage compiled for this frame's wood path only (owl.frag's kOwlWoodPath).
+    const char* path = bake                                              ? "OWL_BAKED"
+                       : options.wood_gradient == WoodGradient::Analytic ? "OWL_LIVE_ANALYTIC"
+                                                                         : "OWL_LIVE_TAPS";
+    if (pipeline.fragment_define() != path) {
+      pipeline.select_fragment_define(path);
+      set_sampler_units();
+    }
     const ShadeParams& sh = params.shade;
     const GLuint p = pipeline.program();
     const auto u = [&](const char* name) { return glGetUniformLocation(p, name); };
@@ -433,6 +449,7 @@ struct OwlRenderer::State {
     glProgramUniform1i(p, u("uTextureSource"), bake ? 1 : 0);
     glProgramUniform1f(p, u("uLiveStep"), live_step());
     glProgramUniform1i(p, u("uLiveTaps"), 7);
+    glProgramUniform1i(p, u("uLiveGradient"), options.wood_gradient == WoodGradient::Analytic ? 1 : 0);
     if (bake) set_bake_uniforms(p);
     glProgramUniform1f(p, u("uPrefilterMips"), float(ibl.prefiltered.size()));
     glProgramUniform1f(p, u("uRoughness"), sh.roughness);

@@ -35,13 +35,20 @@ class ShaderLibrary;
 enum class TextureSource { Live, Baked };
 std::string texture_source_name(TextureSource source);  // "live", "baked"
 
+// How the live wood's height gradient (the bump's) is taken: from woodd's chain rule in one
+// evaluation (criminowl/wood/woodd.glsl), or by central differences over seven evaluations
+// (owlWoodTaps). Baked textures store the gradient the bake computed.
+enum class WoodGradient { Analytic, Taps };
+std::string wood_gradient_name(WoodGradient gradient);  // "analytic", "taps"
+
 // What the scene needs beyond the per-frame parameters: changing one of these redoes work.
 struct RenderOptions {
   std::string env = "builtin";  // builtin | uniform:R,G,B | FILE (harness/gpu/environment.hpp)
   IblParams ibl;
   TextureSource texture = TextureSource::Live;
-  bool sparse = false;  // baked only: the brick atlas instead of the dense volume
-  int bake_res = 128;   // baked only: voxels along each axis of the rest pose's box
+  WoodGradient wood_gradient = WoodGradient::Analytic;  // live only
+  bool sparse = false;                                  // baked only: the brick atlas instead of the dense volume
+  int bake_res = 128;                                   // baked only: voxels along each axis of the rest pose's box
   BakeFormat bake_format = BakeFormat::Rgba16f;
   bool ao = true;  // bake and use the per-vertex ambient occlusion
   AoSettings ao_settings;

@@ -79,6 +79,7 @@ TEST_CASE("render cli: bad requests exit 2 naming the problem and write nothing"
       {"--frame 7", "--frame: 7.000 is outside [0, 2]"},
       {"--frame 1 --time 2", "excludes"},
       {"--texture painted", "--texture: unknown source \"painted\""},
+      {"--wood-gradient sobel", "--wood-gradient: unknown gradient \"sobel\" (expected analytic or taps)"},
       {"--layout brick", "--layout: unknown layout"},
       {"--bake-format rgb8", "--bake-format"},
       {"--tess cubic", "--tess: unknown tessellation mode \"cubic\""},

@@ -56,15 +56,18 @@ std::vector<WoodParams> layer_sets() {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("woodd: the height is wood's bit for bit, each layer alone and all five", "[wood][woodd]", float,
-                   double) {
+TEMPLATE_TEST_CASE("woodd: the height and the albedo are wood's bit for bit, each layer alone and all five",
+                   "[wood][woodd]", float, double) {
   using T = TestType;
   std::mt19937_64 rng(kSeed);
   for (const WoodParams& w : layer_sets())
     for (int i = 0; i < kTrials; ++i) {
       const glm::vec<3, T> p(T(uniform(rng, -kBox, kBox)), T(uniform(rng, -kBox, kBox)), T(uniform(rng, -kBox, kBox)));
       INFO("p=(" << p.x << ", " << p.y << ", " << p.z << ")");
-      REQUIRE(woodd(p, w).x == wood(p, w).w);
+      glm::vec<3, T> albedo;
+      const glm::vec<4, T> got = woodd(p, w, albedo), want = wood(p, w);
+      REQUIRE(got.x == want.w);
+      REQUIRE(albedo == glm::vec<3, T>(want));
     }
 }
 

@@ -15,8 +15,8 @@
 //
 // Texel 0, albedo + height: the wood's albedo in .rgb and its height h in [-1, 1] stored as
 // 0.5 + 0.5 h in .a, so that one encoding fits every format (RGBA8 is unsigned normalised).
-// Texel 1, height gradient: central differences of h with a step of one voxel per axis,
-//   g = (h(p + dx) - h(p - dx)) / (2 dx), ...
+// Texel 1, height gradient: h's analytic gradient at the voxel's point (woodd, the live wood's
+//   default, so that baked and live normals are the same function sampled), g = grad h,
 // stored as direction and magnitude, both bounded whatever the noise's frequency:
 //   .xyz = 0.5 + 0.5 g / |g|  (0.5 when |g| = 0: no direction),  .w = |g| / (|g| + kBakeGradientScale)
 // decoded by bakeDecodeGradient in criminowl/owl/bake_sample.glsl (|g| = s w / (1 - w)). kBakeGradientScale puts |g| = 8, typical
@@ -25,6 +25,7 @@
 #define OWL_BAKE_WOOD
 
 #include "criminowl/owl/owl_wood.glsl"
+#include "criminowl/wood/woodd.glsl"
 
 const float kBakeGradientScale = 8.0;
 
@@ -55,19 +56,19 @@ vec3 bakeVoxelPosition(vec3 voxel) {
   return uBoundsLo + (voxel + 0.5) / vec3(uResolution) * (uBoundsHi - uBoundsLo);
 }
 
-// The wood at the voxel and, when uGradientTaps is 7, its gradient from the six neighbours one
-// voxel away (owlWoodTaps in criminowl/owl/owl_wood.glsl): texel 0 (albedo + encoded height) in
-// albedoHeight, texel 1 (encoded gradient) in gradient.
-uniform int uGradientTaps;  // 1: no gradient, 7: the centre and six neighbours
+// The wood at the voxel and, when uWithGradient is 1, its analytic height gradient (woodd, with the
+// chip cap biased at the voxel as owlWood does): texel 0 (albedo + encoded height) in
+// albedoHeight, texel 1 (encoded gradient) in gradient. One woodd pass gives both.
+uniform int uWithGradient;  // 0: no gradient, 1: the analytic gradient
 
 void bakeTexels(vec3 p, out vec4 albedoHeight, out vec4 gradient) {
-  vec3 step = (uBoundsHi - uBoundsLo) / vec3(uResolution);
-  vec4 centre;
-  vec3 g;
-  owlWoodTaps(p, step, uGradientTaps, bakeWood, centre, g);
-  albedoHeight = vec4(centre.rgb, 0.5 + 0.5 * centre.w);
+  WoodParams w = owlWoodParams(bakeWood, p);
+  vec3 albedo;
+  vec4 heightGradient = woodd(p, w, albedo);
+  vec3 g = heightGradient.yzw;
+  albedoHeight = vec4(albedo, 0.5 + 0.5 * heightGradient.x);
   gradient = vec4(0.0);
-  if (uGradientTaps < 7) return;
+  if (uWithGradient == 0) return;
   float magnitude = length(g);
   vec3 direction = magnitude > 0.0 ? g / magnitude : vec3(0.0);
   gradient = vec4(0.5 + 0.5 * direction, magnitude / (magnitude + kBakeGradientScale));

@@ -14,7 +14,8 @@ description: the wood's summed height with its analytic gradient: vec4(height, d
   The height's gradient is the weights' sum of these, over the norm; 0 where the height is clamped.
   woodScale's clamps (at +-kFltMax) are taken as the identity: past them no gradient is left. One
   evaluation replaces the seven of central differences, and is exact rather than O(h^2).
-use: vec4 woodd(vec3 p, WoodParams w); vec4 woodBased(vec3 p, WoodParams w);
+use: vec4 woodd(vec3 p, WoodParams w); vec4 woodd(vec3 p, WoodParams w, out vec3 albedo) (albedo:
+  wood(p, w).rgb, from the same pass); vec4 woodBased(vec3 p, WoodParams w);
   vec4 woodBrushd(vec3 p, WoodParams w, vec4 lightness); vec4 woodScratchesd(vec3 p, WoodParams w);
   vec4 woodVeinsd(vec3 p, WoodParams w); vec4 woodChipsd(vec3 p, WoodParams w);
   float woodRampSlope(float edge0, float edge1, float x); vec4 wooddDefault(vec3 p)
@@ -94,7 +95,9 @@ vec4 woodChipsd(vec3 p, WoodParams w) {
   return vec4(clamp(w.chipStrength, 0.0, 1.0) * s.x, s.yzw);
 }
 
-vec4 woodd(vec3 p, WoodParams w) {
+// The height and its gradient, and in albedo wood(p, w).rgb bit for bit: one pass over the layers
+// gives the whole of what the shading reads.
+vec4 woodd(vec3 p, WoodParams w, out vec3 albedo) {
   float height = 0.0;
   vec3 gradient = vec3(0.0);
   vec4 lightness = vec4(0.5, 0.0, 0.0, 0.0);
@@ -103,26 +106,32 @@ vec4 woodd(vec3 p, WoodParams w) {
     height += clamp(w.baseHeight, -1.0, 1.0) * lightness.x;
     gradient += clamp(w.baseHeight, -1.0, 1.0) * lightness.yzw;
   }
+  albedo = woodBaseColor(lightness.x, w);
   if (w.brushEnabled > 0.5) {
     vec4 brush = woodBrushd(p, w, lightness);
+    albedo = woodBlend(albedo, woodColor(w.darkColor), brush.x);
     height += clamp(w.brushHeight, -1.0, 1.0) * brush.x;
     gradient += clamp(w.brushHeight, -1.0, 1.0) * brush.yzw;
   }
   if (w.scratchEnabled > 0.5) {
     vec4 scratches = woodScratchesd(p, w);
+    albedo = woodBlend(albedo, woodColor(w.scratchColor), scratches.x);
     height += clamp(w.scratchHeight, -1.0, 1.0) * scratches.x;
     gradient += clamp(w.scratchHeight, -1.0, 1.0) * scratches.yzw;
   }
   if (w.veinEnabled > 0.5) {
     vec4 veins = woodVeinsd(p, w);
+    albedo = woodBlend(albedo, woodColor(w.veinColor), veins.x);
     height += clamp(w.veinHeight, -1.0, 1.0) * veins.x;
     gradient += clamp(w.veinHeight, -1.0, 1.0) * veins.yzw;
   }
   if (w.chipEnabled > 0.5) {
     vec4 chips = woodChipsd(p, w);
+    albedo = woodBlend(albedo, woodColor(w.chipColor), chips.x);
     height += clamp(w.chipHeight, -1.0, 1.0) * chips.x;
     gradient += clamp(w.chipHeight, -1.0, 1.0) * chips.yzw;
   }
+  albedo = clamp(albedo, 0.0, 1.0);
   float norm = woodHeightNorm(w);
   if (norm > 1.0) {
     height = height / norm;
@@ -130,6 +139,11 @@ vec4 woodd(vec3 p, WoodParams w) {
   }
   bool clamped = !(height > -1.0 && height < 1.0);
   return vec4(clamp(height, -1.0, 1.0), clamped ? vec3(0.0) : gradient);
+}
+
+vec4 woodd(vec3 p, WoodParams w) {
+  vec3 albedo;
+  return woodd(p, w, albedo);
 }
 
 vec4 wooddDefault(vec3 p) {

@@ -18,5 +18,5 @@ void main() {
   vec4 albedoHeight, gradient;
   bakeTexels(p, albedoHeight, gradient);
   imageStore(uAlbedoHeight, texel, albedoHeight);
-  if (uGradientTaps == 7) imageStore(uGradient, texel, gradient);
+  if (uWithGradient == 1) imageStore(uGradient, texel, gradient);
 }

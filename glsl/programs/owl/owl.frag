@@ -18,6 +18,7 @@
 #include "criminowl/owl/bake_sample.glsl"
 #include "criminowl/owl/owl_shade.glsl"
 #include "criminowl/owl/owl_wood.glsl"
+#include "criminowl/wood/woodd.glsl"
 
 in vec3 owlRestPosition;
 in vec3 owlRestNormal;
@@ -41,6 +42,20 @@ uniform vec3 uEye;              // the camera, object space
 uniform int uTextureSource;     // 0: live, 1: baked
 uniform float uLiveStep;        // the live gradient's central-difference step, object units
 uniform int uLiveTaps;          // 7 (1 skips the gradient); a uniform trip count: see owlWoodTaps
+uniform int uLiveGradient;      // 1: analytic (woodd), 0: central differences (owlWoodTaps)
+
+// The wood's path, fixed when the renderer compiles this stage with one of these defined
+// (TessPipeline::select_fragment_define): llvmpipe inlines every branch, and a stage holding all
+// three runs the baked one up to 1.8 times slower. Without a define, the uniforms choose.
+#if defined(OWL_LIVE_ANALYTIC)
+const int kOwlWoodPath = 1;
+#elif defined(OWL_LIVE_TAPS)
+const int kOwlWoodPath = 2;
+#elif defined(OWL_BAKED)
+const int kOwlWoodPath = 3;
+#else
+const int kOwlWoodPath = 0;
+#endif
 uniform BakedVolume uBake;
 uniform sampler3D uBakeAlbedo;
 uniform sampler3D uBakeGradient;
@@ -78,7 +93,16 @@ void main() {
 
   vec4 albedoHeight;
   vec3 gradient;
-  if (uTextureSource == 0) {
+  int path = kOwlWoodPath != 0 ? kOwlWoodPath : (uTextureSource != 0 ? 3 : (uLiveGradient == 1 ? 1 : 2));
+  if (path == 1) {
+    // The chip cap's bias near the eyes (owlWoodParams) is taken as constant over the pixel: it
+    // varies over an eye's radius, far slower than the chips it moves.
+    WoodParams w = owlWoodParams(uWood, restPosition);
+    vec3 albedo;
+    vec4 heightGradient = woodd(restPosition, w, albedo);
+    albedoHeight = vec4(albedo, heightGradient.x);
+    gradient = heightGradient.yzw;
+  } else if (path == 2) {
     owlWoodTaps(restPosition, vec3(uLiveStep), uLiveTaps, uWood, albedoHeight, gradient);
   } else {
     albedoHeight = bakeDecodeAlbedoHeight(bakeSample(uBakeAlbedo, uBakeIndirection, uBake, restPosition));

@@ -1,6 +1,7 @@
 // woodd (C++ twin): the wood's summed height with its analytic gradient, and each layer's.
 // GLSL and doc block: glsl/criminowl/wood/woodd.glsl
-// use: glm::vec<4, T> woodd(glm::vec<3, T> p, const WoodParams& w); glm::vec<4, T> wooddDefault(glm::vec<3, T> p)
+// use: glm::vec<4, T> woodd(glm::vec<3, T> p, const WoodParams& w); woodd(p, w, glm::vec<3, T>& albedo); glm::vec<4, T>
+// wooddDefault(glm::vec<3, T> p)
 //      glm::vec<4, T> woodBased(p, w), woodBrushd(p, w, lightness), woodScratchesd(p, w), woodVeinsd(p, w),
 //        woodChipsd(p, w); T woodRampSlope(T edge0, T edge1, T x)
 #pragma once
@@ -85,8 +86,9 @@ glm::vec<4, T> woodChipsd(glm::vec<3, T> p, const WoodParams& w) {
   return glm::vec<4, T>(glm::clamp(T(w.chipStrength), T(0), T(1)) * s.x, s.y, s.z, s.w);
 }
 
+// The height and its gradient, and in albedo wood(p, w).rgb bit for bit (one pass).
 template <class T>
-glm::vec<4, T> woodd(glm::vec<3, T> p, const WoodParams& w) {
+glm::vec<4, T> woodd(glm::vec<3, T> p, const WoodParams& w, glm::vec<3, T>& albedo) {
   using V = glm::vec<3, T>;
   const auto tail = [](const glm::vec<4, T>& v) { return V(v.y, v.z, v.w); };
   T height = T(0);
@@ -97,26 +99,32 @@ glm::vec<4, T> woodd(glm::vec<3, T> p, const WoodParams& w) {
     height += glm::clamp(T(w.baseHeight), T(-1), T(1)) * lightness.x;
     gradient += glm::clamp(T(w.baseHeight), T(-1), T(1)) * tail(lightness);
   }
+  albedo = woodBaseColor(lightness.x, w);
   if (w.brushEnabled > 0.5f) {
     glm::vec<4, T> brush = woodBrushd(p, w, lightness);
+    albedo = woodBlend(albedo, woodColor<T>(w.darkColor), brush.x);
     height += glm::clamp(T(w.brushHeight), T(-1), T(1)) * brush.x;
     gradient += glm::clamp(T(w.brushHeight), T(-1), T(1)) * tail(brush);
   }
   if (w.scratchEnabled > 0.5f) {
     glm::vec<4, T> scratches = woodScratchesd(p, w);
+    albedo = woodBlend(albedo, woodColor<T>(w.scratchColor), scratches.x);
     height += glm::clamp(T(w.scratchHeight), T(-1), T(1)) * scratches.x;
     gradient += glm::clamp(T(w.scratchHeight), T(-1), T(1)) * tail(scratches);
   }
   if (w.veinEnabled > 0.5f) {
     glm::vec<4, T> veins = woodVeinsd(p, w);
+    albedo = woodBlend(albedo, woodColor<T>(w.veinColor), veins.x);
     height += glm::clamp(T(w.veinHeight), T(-1), T(1)) * veins.x;
     gradient += glm::clamp(T(w.veinHeight), T(-1), T(1)) * tail(veins);
   }
   if (w.chipEnabled > 0.5f) {
     glm::vec<4, T> chips = woodChipsd(p, w);
+    albedo = woodBlend(albedo, woodColor<T>(w.chipColor), chips.x);
     height += glm::clamp(T(w.chipHeight), T(-1), T(1)) * chips.x;
     gradient += glm::clamp(T(w.chipHeight), T(-1), T(1)) * tail(chips);
   }
+  albedo = glm::clamp(albedo, T(0), T(1));
   T norm = woodHeightNorm<T>(w);
   if (norm > T(1)) {
     height = height / norm;
@@ -124,6 +132,12 @@ glm::vec<4, T> woodd(glm::vec<3, T> p, const WoodParams& w) {
   }
   bool clamped = !(height > T(-1) && height < T(1));
   return glm::vec<4, T>(glm::clamp(height, T(-1), T(1)), clamped ? V(T(0)) : gradient);
+}
+
+template <class T>
+glm::vec<4, T> woodd(glm::vec<3, T> p, const WoodParams& w) {
+  glm::vec<3, T> albedo;
+  return woodd(p, w, albedo);
 }
 
 template <class T>
