@@ -194,6 +194,14 @@ bool scene_section(DemoState& state) {
   ImGui::SameLine();
   options_changed |= ImGui::RadioButton("baked", &texture, 1);
   o.texture = texture ? TextureSource::Baked : TextureSource::Live;
+  if (o.texture == TextureSource::Live) {
+    // --wood-gradient: the bump from woodd (one pass) or from seven central-difference taps.
+    int gradient = o.wood_gradient == WoodGradient::Taps ? 1 : 0;
+    options_changed |= ImGui::RadioButton("analytic gradient", &gradient, 0);
+    ImGui::SameLine();
+    options_changed |= ImGui::RadioButton("7 taps", &gradient, 1);
+    o.wood_gradient = gradient ? WoodGradient::Taps : WoodGradient::Analytic;
+  }
   if (o.texture == TextureSource::Baked) {
     int sparse = o.sparse ? 1 : 0;
     options_changed |= ImGui::RadioButton("dense", &sparse, 0);

@@ -6,7 +6,9 @@ description: fbm with its analytic gradient: vec4(fbm, d/dx, d/dy, d/dz). The va
     grad fbm = sum(w_i frequency_i grad n_i(p frequency_i + o_i)) / max(sum w_i, 1)
   The weights do not depend on p, so a fractional octave count fades the last octave's gradient in
   with its value.
-use: vec4 fbmd(vec3 p, float octaves, float lacunarity, float gain)
+use: vec4 fbmd(vec3 p, float octaves, float lacunarity, float gain);
+  vec4 noiseOctavesd(vec3 p, float octaves, float lacunarity, float gain, bool folded) (the loop fbmd
+  and turbulenced share)
 reference: fbm (Ebert et al. 2003, "Texturing & Modeling", ch. 2); gradientnoised for each octave
 guards: fbm's.
 tolerance: value abs 1.3e-3 as fbm; gradient (tol::kFbmdGradientRel) relative to the gradient's
@@ -22,7 +24,10 @@ tolerance: value abs 1.3e-3 as fbm; gradient (tol::kFbmdGradientRel) relative to
 #include "criminowl/noise/fbm.glsl"
 #include "criminowl/noise/gradientnoised.glsl"
 
-vec4 fbmd(vec3 p, float octaves, float lacunarity, float gain) {
+// The octave sum of fbmd and turbulenced, one loop: folded false sums n (fbm), true sums |n|
+// (turbulence) with each octave's gradient times the sign of its n (0 where n is 0). The value's
+// operations are fbm's or turbulence's, in their order.
+vec4 noiseOctavesd(vec3 p, float octaves, float lacunarity, float gain, bool folded) {
   float n = clamp(octaves, 0.0, float(kNoiseMaxOctaves));
   float l = clamp(lacunarity, 1.0, kNoiseMaxLacunarity);
   float g = clamp(gain, 0.0, 1.0);
@@ -35,14 +40,19 @@ vec4 fbmd(vec3 p, float octaves, float lacunarity, float gain) {
     if (float(i) >= n) break;
     float w = amplitude * min(n - float(i), 1.0);
     vec4 octave = gradientnoised(p * frequency + float(i) * kNoiseOctaveOffset);
-    sum += w * octave.x;
-    gradient += (w * frequency) * octave.yzw;
+    float side = !folded ? 1.0 : (octave.x > 0.0 ? 1.0 : (octave.x < 0.0 ? -1.0 : 0.0));
+    sum += w * (folded ? abs(octave.x) : octave.x);
+    gradient += (w * frequency * side) * octave.yzw;
     weights += w;
     amplitude *= g;
     frequency = min(frequency * l, kFltMax);
   }
   float norm = max(weights, 1.0);
   return vec4(sum / norm, gradient / norm);
+}
+
+vec4 fbmd(vec3 p, float octaves, float lacunarity, float gain) {
+  return noiseOctavesd(p, octaves, lacunarity, gain, false);
 }
 
 #endif

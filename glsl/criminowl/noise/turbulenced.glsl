@@ -16,32 +16,10 @@ tolerance: value as turbulence; gradient as fbmd (tol::kFbmdGradientRel), away f
 #ifndef FNC_TURBULENCED
 #define FNC_TURBULENCED
 
-#include "criminowl/math/constants.glsl"
-#include "criminowl/noise/fbm.glsl"
-#include "criminowl/noise/gradientnoised.glsl"
+#include "criminowl/noise/fbmd.glsl"
 
 vec4 turbulenced(vec3 p, float octaves, float lacunarity, float gain) {
-  float n = clamp(octaves, 0.0, float(kNoiseMaxOctaves));
-  float l = clamp(lacunarity, 1.0, kNoiseMaxLacunarity);
-  float g = clamp(gain, 0.0, 1.0);
-  float sum = 0.0;
-  vec3 gradient = vec3(0.0);
-  float weights = 0.0;
-  float amplitude = 1.0;
-  float frequency = 1.0;
-  for (int i = 0; i < kNoiseMaxOctaves; ++i) {
-    if (float(i) >= n) break;
-    float w = amplitude * min(n - float(i), 1.0);
-    vec4 octave = gradientnoised(p * frequency + float(i) * kNoiseOctaveOffset);
-    float side = octave.x > 0.0 ? 1.0 : (octave.x < 0.0 ? -1.0 : 0.0);
-    sum += w * abs(octave.x);
-    gradient += (w * frequency * side) * octave.yzw;
-    weights += w;
-    amplitude *= g;
-    frequency = min(frequency * l, kFltMax);
-  }
-  float norm = max(weights, 1.0);
-  return vec4(sum / norm, gradient / norm);
+  return noiseOctavesd(p, octaves, lacunarity, gain, true);
 }
 
 #endif

@@ -14,8 +14,8 @@ description: the wood's summed height with its analytic gradient: vec4(height, d
   The height's gradient is the weights' sum of these, over the norm; 0 where the height is clamped.
   woodScale's clamps (at +-kFltMax) are taken as the identity: past them no gradient is left. One
   evaluation replaces the seven of central differences, and is exact rather than O(h^2).
-use: vec4 woodd(vec3 p, WoodParams w); vec4 woodd(vec3 p, WoodParams w, out vec3 albedo) (albedo:
-  wood(p, w).rgb, from the same pass); vec4 woodBased(vec3 p, WoodParams w);
+use: vec4 woodd(vec3 p, WoodParams w); vec4 woodd(vec3 p, WoodParams w, out vec3 albedo) (the albedo
+  too, from the same pass); vec4 woodBased(vec3 p, WoodParams w);
   vec4 woodBrushd(vec3 p, WoodParams w, vec4 lightness); vec4 woodScratchesd(vec3 p, WoodParams w);
   vec4 woodVeinsd(vec3 p, WoodParams w); vec4 woodChipsd(vec3 p, WoodParams w);
   float woodRampSlope(float edge0, float edge1, float x); vec4 wooddDefault(vec3 p)
