@@ -8,6 +8,7 @@
 
 #include "criminowl/noise/fbm.hpp"
 #include "criminowl/noise/fbmd.hpp"
+#include "criminowl/noise/fbmfiltered.hpp"
 #include "criminowl/noise/gradientnoised.hpp"
 #include "criminowl/noise/turbulenced.hpp"
 #include "criminowl/noise/gradientnoise.hpp"
@@ -61,6 +62,18 @@ FunctionSpec& octave_extremes(FunctionSpec& spec) {
       .extreme("p huge", {kHuge, -kHuge, kHuge, 12, 2, 0.5})
       .extreme("p * frequency overflows", {kFltMaxD, -kFltMaxD, 1e38, 12, 16, 1})
       .extreme("p at FLT_MAX, lacunarity 1", {kFltMaxD, kFltMaxD, -kFltMaxD, 12, 1, 1});
+}
+
+// The footprint's extremes of fbmfiltered and turbulencefiltered (octaves 8, lacunarity 2).
+FunctionSpec& footprint_extremes(FunctionSpec& spec) {
+  return spec.extreme("footprint 0", {0.3, 0.6, 0.9, 8, 2, 0.5, 0})
+      .extreme("footprint negative", {0.3, 0.6, 0.9, 8, 2, 0.5, -0.01})
+      .extreme("footprint denormal", {0.3, 0.6, 0.9, 8, 2, 0.5, 1e-40})
+      .extreme("footprint huge", {0.3, 0.6, 0.9, 8, 2, 0.5, kHuge})
+      .extreme("footprint FLT_MAX", {0.3, 0.6, 0.9, 8, 2, 0.5, kFltMaxD})
+      .extreme("footprint FLT_MAX, lacunarity 16", {0.3, 0.6, 0.9, 12, 16, 1, kFltMaxD})
+      .extreme("p huge", {kHuge, -kHuge, kHuge, 8, 2, 0.5, 0.01})
+      .extreme("p * frequency overflows", {kFltMaxD, -kFltMaxD, 1e38, 12, 16, 1, 1e-30});
 }
 
 }  // namespace
@@ -136,6 +149,51 @@ void register_noise(Registry& registry) {
           .tolerance(
               Tolerance::derived("the GLSL envelope: both signs of an octave's gradient where its n straddles 0"));
   registry.add(octave_extremes(turbulenced));
+
+  // Footprints from 0 to half a cell of the first octave, cubed (most small, as the pixels of a
+  // surface seen at a distance are), with fbm's domain for the rest.
+  const auto footprint_domain = [](double* v) {
+    limit_finest_octave(v);
+    v[6] = 0.5 * v[6] * v[6] * v[6];
+  };
+  FunctionSpec fbmfiltered =
+      define<float(glm::vec3, float, float, float, float)>(
+          "fbmfiltered", "criminowl/noise/fbmfiltered.glsl", {"p", "octaves", "lacunarity", "gain", "footprint"},
+          [](auto p, auto octaves, auto lacunarity, auto gain, auto footprint) {
+            return criminowl::fbmfiltered(p, octaves, lacunarity, gain, footprint);
+          })
+          .describe("fbm with the octaves finer than the footprint faded to their mean (0)")
+          .domain({{-kNoiseBox, kNoiseBox},
+                   {-kNoiseBox, kNoiseBox},
+                   {-kNoiseBox, kNoiseBox},
+                   {0, 12},
+                   {1, 4},
+                   {0, 1},
+                   {0, 1}})
+          .canonicalize(footprint_domain)
+          .result_range(-1, 1)
+          .tolerance(Tolerance::absolute(tol::kFbmAbs, "fbm's: each octave's error weighted by its fade <= 1"));
+  registry.add(footprint_extremes(fbmfiltered));
+
+  FunctionSpec turbulencefiltered =
+      define<float(glm::vec3, float, float, float, float)>(
+          "turbulencefiltered", "criminowl/noise/fbmfiltered.glsl", {"p", "octaves", "lacunarity", "gain", "footprint"},
+          [](auto p, auto octaves, auto lacunarity, auto gain, auto footprint) {
+            return criminowl::turbulencefiltered(p, octaves, lacunarity, gain, footprint);
+          })
+          .describe("turbulence with the octaves finer than the footprint faded to their mean E|n|")
+          .domain({{-kNoiseBox, kNoiseBox},
+                   {-kNoiseBox, kNoiseBox},
+                   {-kNoiseBox, kNoiseBox},
+                   {0, 12},
+                   {1, 4},
+                   {0, 1},
+                   {0, 1}})
+          .canonicalize(footprint_domain)
+          .result_range(0, 1)
+          .tolerance(
+              Tolerance::absolute(tol::kTurbulenceAbs, "turbulence's: each octave's error weighted by its fade"));
+  registry.add(footprint_extremes(turbulencefiltered));
 
   FunctionSpec turbulence =
       define<float(glm::vec3, float, float, float)>("turbulence", "criminowl/noise/turbulence.glsl",
