@@ -64,9 +64,18 @@ FunctionSpec& octave_extremes(FunctionSpec& spec) {
       .extreme("p at FLT_MAX, lacunarity 1", {kFltMaxD, kFltMaxD, -kFltMaxD, 12, 1, 1});
 }
 
-// The footprint's extremes of fbmfiltered and turbulencefiltered (octaves 8, lacunarity 2).
-FunctionSpec& footprint_extremes(FunctionSpec& spec) {
-  return spec.extreme("footprint 0", {0.3, 0.6, 0.9, 8, 2, 0.5, 0})
+// What fbmfiltered and turbulencefiltered share: fbm's domain with a footprint from 0 to half a
+// cell of the first octave, cubed (most small, as the pixels of a surface seen at a distance are),
+// and the footprint's extremes (octaves 8, lacunarity 2).
+FunctionSpec& footprint_noise(FunctionSpec& spec) {
+  return spec
+      .domain(
+          {{-kNoiseBox, kNoiseBox}, {-kNoiseBox, kNoiseBox}, {-kNoiseBox, kNoiseBox}, {0, 12}, {1, 4}, {0, 1}, {0, 1}})
+      .canonicalize([](double* v) {
+        limit_finest_octave(v);
+        v[6] = 0.5 * v[6] * v[6] * v[6];
+      })
+      .extreme("footprint 0", {0.3, 0.6, 0.9, 8, 2, 0.5, 0})
       .extreme("footprint negative", {0.3, 0.6, 0.9, 8, 2, 0.5, -0.01})
       .extreme("footprint denormal", {0.3, 0.6, 0.9, 8, 2, 0.5, 1e-40})
       .extreme("footprint huge", {0.3, 0.6, 0.9, 8, 2, 0.5, kHuge})
@@ -150,12 +159,6 @@ void register_noise(Registry& registry) {
               Tolerance::derived("the GLSL envelope: both signs of an octave's gradient where its n straddles 0"));
   registry.add(octave_extremes(turbulenced));
 
-  // Footprints from 0 to half a cell of the first octave, cubed (most small, as the pixels of a
-  // surface seen at a distance are), with fbm's domain for the rest.
-  const auto footprint_domain = [](double* v) {
-    limit_finest_octave(v);
-    v[6] = 0.5 * v[6] * v[6] * v[6];
-  };
   FunctionSpec fbmfiltered =
       define<float(glm::vec3, float, float, float, float)>(
           "fbmfiltered", "criminowl/noise/fbmfiltered.glsl", {"p", "octaves", "lacunarity", "gain", "footprint"},
@@ -163,17 +166,9 @@ void register_noise(Registry& registry) {
             return criminowl::fbmfiltered(p, octaves, lacunarity, gain, footprint);
           })
           .describe("fbm with the octaves finer than the footprint faded to their mean (0)")
-          .domain({{-kNoiseBox, kNoiseBox},
-                   {-kNoiseBox, kNoiseBox},
-                   {-kNoiseBox, kNoiseBox},
-                   {0, 12},
-                   {1, 4},
-                   {0, 1},
-                   {0, 1}})
-          .canonicalize(footprint_domain)
           .result_range(-1, 1)
           .tolerance(Tolerance::absolute(tol::kFbmAbs, "fbm's: each octave's error weighted by its fade <= 1"));
-  registry.add(footprint_extremes(fbmfiltered));
+  registry.add(footprint_noise(fbmfiltered));
 
   FunctionSpec turbulencefiltered =
       define<float(glm::vec3, float, float, float, float)>(
@@ -182,18 +177,10 @@ void register_noise(Registry& registry) {
             return criminowl::turbulencefiltered(p, octaves, lacunarity, gain, footprint);
           })
           .describe("turbulence with the octaves finer than the footprint faded to their mean E|n|")
-          .domain({{-kNoiseBox, kNoiseBox},
-                   {-kNoiseBox, kNoiseBox},
-                   {-kNoiseBox, kNoiseBox},
-                   {0, 12},
-                   {1, 4},
-                   {0, 1},
-                   {0, 1}})
-          .canonicalize(footprint_domain)
           .result_range(0, 1)
           .tolerance(
               Tolerance::absolute(tol::kTurbulenceAbs, "turbulence's: each octave's error weighted by its fade"));
-  registry.add(footprint_extremes(turbulencefiltered));
+  registry.add(footprint_noise(turbulencefiltered));
 
   FunctionSpec turbulence =
       define<float(glm::vec3, float, float, float)>("turbulence", "criminowl/noise/turbulence.glsl",
