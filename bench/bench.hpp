@@ -120,6 +120,7 @@ std::vector<Table> ibl_section(Context& context);
 std::vector<Table> cpu_section(Context& context);
 std::vector<Table> bake_section(Context& context);
 std::vector<Table> render_section(Context& context);
+std::vector<Table> aa_section(Context& context);
 // The fast and accurate variants side by side, from the figures the datasheet and ibl sections
 // left (a pair whose figures are missing is left out).
 Table pairs_table(const std::map<std::string, double>& figures);

@@ -24,11 +24,9 @@ namespace h = criminowl::harness;
 namespace {
 
 const std::vector<std::pair<std::string, Section>>& sections() {
-  static const std::vector<std::pair<std::string, Section>> all = {{"datasheet", datasheet_section},
-                                                                   {"ibl", ibl_section},
-                                                                   {"cpu", cpu_section},
-                                                                   {"bake", bake_section},
-                                                                   {"render", render_section}};
+  static const std::vector<std::pair<std::string, Section>> all = {
+      {"datasheet", datasheet_section}, {"ibl", ibl_section},       {"cpu", cpu_section},
+      {"bake", bake_section},           {"render", render_section}, {"aa", aa_section}};
   return all;
 }
 

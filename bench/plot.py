@@ -180,6 +180,32 @@ def plot_render(folder):
     return True
 
 
+def plot_aa(folder):
+    rows, device = read_table(folder, "aa")
+    if rows is None:
+        return False
+    path = "aa.csv"
+    distances = []
+    for r in rows:
+        if r["distance"] not in distances:
+            distances.append(r["distance"])
+    fig, axes = plt.subplots(1, len(distances), figsize=(4.2 * len(distances), 4.2), squeeze=False)
+    for ax, distance in zip(axes[0], distances):
+        groups = {}
+        for r in rows:
+            if r["distance"] != distance:
+                continue
+            label = "analytic" if r["aa"] == "analytic" else "unfiltered"
+            groups.setdefault(label, []).append(
+                (number(r, "draw_ms", path), number(r, "mean_abs", path), r["samples"] + " spp"))
+        curves(ax, groups, "draw time, ms (median)", "mean abs error vs 64 spp, display sRGB", annotate=True)
+        ax.axhline(1 / 255, color="grey", linestyle=":", linewidth=1, label="1/255")
+        ax.legend(fontsize=7)
+        ax.set_title(f"{distance} camera: shading samples per pixel (labels)", fontsize=9)
+    save(fig, folder, "aa", device)
+    return True
+
+
 def plot_datasheet(folder):
     rows, device = read_table(folder, "datasheet")
     if rows is None:
@@ -234,7 +260,7 @@ def main(argv):
     if not os.path.isdir(folder):
         print(f"plot.py: error: {folder} is not a directory", file=sys.stderr)
         return 2
-    plots = [plot_datasheet, plot_prefilter, plot_lut, plot_irradiance, plot_cpu, plot_bake, plot_render]
+    plots = [plot_datasheet, plot_prefilter, plot_lut, plot_irradiance, plot_cpu, plot_bake, plot_render, plot_aa]
     made = 0
     try:
         for plot in plots:

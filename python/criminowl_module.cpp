@@ -140,6 +140,9 @@ py::dict row_dict(const h::CheckRow& row) {
   d["undecided"] = s.derived ? py::object(py::int_(s.undecided)) : py::none();
   d["outside_envelope"] = s.derived ? py::object(py::int_(s.outside_envelope)) : py::none();
   d["ill_conditioned"] = s.derived ? py::object(py::int_(s.ill_conditioned)) : py::none();
+  // The tolerance's widening at decisions (Tolerance::widened), None without one.
+  d["widened"] = s.widening ? py::object(py::int_(s.widened)) : py::none();
+  d["widened_needed"] = s.widening ? py::object(py::int_(s.widened_needed)) : py::none();
   // What makes the widest envelope wide: {allowance class: share of its width}.
   if (s.derived) {
     py::dict shares;

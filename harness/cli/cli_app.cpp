@@ -191,6 +191,14 @@ void add_scene_options(CLI::App& cmd, SceneArgs& args) {
                  "The live wood's height gradient (the bump): analytic (woodd, one evaluation) or taps (central "
                  "differences, seven)")
       ->capture_default_str();
+  cmd.add_option("--aa", args.aa,
+                 "Shading antialiasing: analytic (every pattern filtered to the pixel's footprint, the roughness "
+                 "widened by the normals it averages) or none (point samples)")
+      ->capture_default_str();
+  cmd.add_option("--ssaa", args.ssaa,
+                 "N: N x N shading samples per pixel (sub-pixel camera offsets, averaged; the ground truth "
+                 "for measuring the filters), 1 .. 16; in the demo, N x N offscreen renders a frame)")
+      ->capture_default_str();
   cmd.add_option("--layout", args.layout, "Baked layout: dense, or sparse (only the bricks the surface touches)")
       ->capture_default_str();
   cmd.add_option("--bake-res", args.bake_res, "Baked voxels per axis")
@@ -262,6 +270,28 @@ CLI::App* add_demo_command(CLI::App& app, DemoArgs& args) {
   return cmd;
 }
 
+CLI::App* add_figures_command(CLI::App& app, FiguresArgs& args) {
+  auto* cmd = app.add_subcommand(
+      "figures",
+      "Regenerate the figures of \"Principles of Rendering: Criminowl\" as labelled PNGs in DIR: "
+      "fig2_noise_layers.png (the wood's layers, z slices on the CPU), fig3_height_normal.png (height and normal "
+      "map), fig4_poses.png (two key poses), fig5_looks.png (one render per preset), tessellation.png (flat, Phong, "
+      "blend). Written all together or not at all; docs/figures.md says how each is made.");
+  cmd->add_option("--out,-o", args.out, "Output directory DIR (created when its parent exists)")->required();
+  const auto tile = CLI::Range(kFigureTileMin, kFigureTileMax);
+  cmd->add_option("--width", args.width, "Width of each rendered tile")->capture_default_str()->check(tile);
+  cmd->add_option("--height", args.height, "Height of each rendered tile")->capture_default_str()->check(tile);
+  cmd->add_option("--slice", args.slice, "Side of each wood slice tile (figures 2 and 3)")
+      ->capture_default_str()
+      ->check(tile);
+  cmd->add_option("--only", args.only,
+                  "Only these figures (comma separated): fig2_noise_layers, fig3_height_normal, fig4_poses, "
+                  "fig5_looks, tessellation, or fig2 ... fig5")
+      ->delimiter(',');
+  cmd->add_option("--env", args.env, "builtin, uniform:R,G,B, or an equirect HDR/EXR file")->capture_default_str();
+  return cmd;
+}
+
 }  // namespace
 
 CliCommands build_app(CLI::App& app, CliArgs& args) {
@@ -277,6 +307,7 @@ CliCommands build_app(CLI::App& app, CliArgs& args) {
   commands.mesh = add_mesh_command(app, args.mesh);
   commands.render = add_render_command(app, args.render);
   commands.demo = add_demo_command(app, args.demo);
+  commands.figures = add_figures_command(app, args.figures);
   return commands;
 }
 

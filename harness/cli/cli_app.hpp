@@ -6,6 +6,7 @@
 #include "harness/cli/bake_command.hpp"
 #include "harness/cli/commands.hpp"
 #include "harness/cli/demo_command.hpp"
+#include "harness/cli/figures_command.hpp"
 #include "harness/cli/ibl_command.hpp"
 #include "harness/cli/mesh_command.hpp"
 #include "harness/cli/render_command.hpp"
@@ -25,6 +26,7 @@ struct CliArgs {
   MeshArgs mesh;
   RenderArgs render;
   DemoArgs demo;
+  FiguresArgs figures;
 };
 
 // The subcommands: after a parse, the one the command line named tests true (`if (*commands.eval)`).
@@ -37,6 +39,7 @@ struct CliCommands {
   CLI::App* mesh = nullptr;
   CLI::App* render = nullptr;
   CLI::App* demo = nullptr;
+  CLI::App* figures = nullptr;
 };
 
 // Names and describes `app` ("criminowl") and adds every command and its options, bound to `args`

@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
     if (*commands.bake) return cli::bake(args.bake, std::cout);
     if (*commands.render) return cli::render(args.render, std::cout);
     if (*commands.demo) return cli::demo(args.demo, std::cout);
+    if (*commands.figures) return cli::figures(args.figures, std::cout);
     return report("no command given (see criminowl --help)");
   } catch (const std::bad_alloc&) {
     return report("out of memory (fewer --samples or a smaller input will fit)");

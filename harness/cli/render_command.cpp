@@ -79,6 +79,16 @@ Scene resolve_scene(const SceneArgs& args) {
     o.wood_gradient = h::WoodGradient::Taps;
   else
     throw UsageError("--wood-gradient: unknown gradient \"" + args.wood_gradient + "\" (expected analytic or taps)");
+  if (args.aa == "analytic")
+    o.aa = h::ShadingAa::Analytic;
+  else if (args.aa == "none")
+    o.aa = h::ShadingAa::None;
+  else
+    throw UsageError("--aa: unknown antialiasing \"" + args.aa + "\" (expected analytic or none)");
+  if (args.ssaa < 1 || args.ssaa > h::kMaxSsaa)
+    throw UsageError("--ssaa: " + std::to_string(args.ssaa) + " is outside [1, " + std::to_string(h::kMaxSsaa) +
+                     "] (N x N shading samples per pixel)");
+  o.ssaa = args.ssaa;
   if (args.layout != "dense" && args.layout != "sparse")
     throw UsageError("--layout: unknown layout \"" + args.layout + "\" (expected dense or sparse)");
   o.sparse = args.layout == "sparse";
@@ -185,7 +195,11 @@ int render(const RenderArgs& args, std::ostream& out) {
                              : written.front())
       << " (" << args.width << " x " << args.height << ", frame " << fixed(scene.frame, 2) << " of "
       << owl.mesh().target_count() << ", " << h::tess_mode_name(scene.params.tess_mode) << ", " << args.msaa
-      << "x msaa) | " << context.renderer() << " | mesh " << fixed(mesh_seconds, 2) << " s, ibl " << fixed(t.ibl, 2)
+      << "x msaa, aa " << h::shading_aa_name(scene.options.aa)
+      << (scene.options.ssaa > 1
+              ? ", " + std::to_string(scene.options.ssaa) + "x" + std::to_string(scene.options.ssaa) + " ssaa"
+              : std::string())
+      << ") | " << context.renderer() << " | mesh " << fixed(mesh_seconds, 2) << " s, ibl " << fixed(t.ibl, 2)
       << " s, ao " << (scene.options.ao ? fixed(t.ao, 2) + " s" : "off") << ", bake "
       << (baked ? fixed(t.bake, 2) + " s" : "none (live)") << ", draw " << fixed(draw / count, 2) << " s"
       << (count > 1 ? " per frame" : "") << ", write " << fixed(write, 2) << " s | " << owl.describe_scene() << '\n';

@@ -21,6 +21,8 @@ struct SceneArgs {
   std::string env = "builtin";
   std::string texture = "live";
   std::string wood_gradient = "analytic";  // live only: analytic (woodd) or taps (7 central-difference taps)
+  std::string aa = "analytic";             // shading antialiasing: analytic (the footprint filters) or none
+  int ssaa = 1;                            // N x N shading samples per pixel, 1 .. harness::kMaxSsaa
   std::string layout = "dense";
   int bake_res = 128;
   std::string bake_format = "rgba16f";

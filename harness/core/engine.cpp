@@ -400,6 +400,9 @@ struct Judgement {
   bool match_nonfinite = false;
   bool half = false;
   const Envelope* envelope = nullptr;  // the derived envelope, for Tolerance::derived()
+  // The tolerance's Widening at each sample (widen()); computed by compare_with when it is needed
+  // and not given.
+  const std::vector<double>* extra = nullptr;
 };
 
 // How far into the envelope a result goes: its distance from the reference over the distance
@@ -421,6 +424,13 @@ ErrorStats compare_with(const FunctionSpec& spec, const InputSet& inputs, const 
   const bool integer = spec.result.kind != ScalarKind::Float;
   ErrorStats s;
   s.samples = inputs.size();
+  std::vector<double> own_extra;
+  const std::vector<double>* extra = judge.extra;
+  if (!extra && judge.tolerance.widening) {
+    own_extra = widen(spec, judge.tolerance, inputs);
+    extra = &own_extra;
+  }
+  s.widening = extra != nullptr;
   double ulp_sum = 0;
   size_t ulp_count = 0;
   size_t nonfinite_checked = 0;  // half: NaN or Inf on an in-domain sample
@@ -442,9 +452,12 @@ ErrorStats compare_with(const FunctionSpec& spec, const InputSet& inputs, const 
   for (size_t i = 0; i < inputs.size(); ++i) {
     const bool checked = inputs.kinds[i] != SampleKind::Extreme;
     if (checked) ++s.checked;
+    bool widened = false, needed = false;
     for (int c = 0; c < out_n; ++c) {
       const double v = out[i * size_t(out_n) + size_t(c)];
       const double r = reference[i * size_t(out_n) + size_t(c)];
+      const double e = extra ? (*extra)[i * size_t(out_n) + size_t(c)] : 0;
+      widened = widened || e > 0;
       if (judge.match_nonfinite && !std::isfinite(r)) {
         // Expected NaN or Inf: met by the same, and anything else is over tolerance.
         s.nan += std::isnan(v);
@@ -484,14 +497,17 @@ ErrorStats compare_with(const FunctionSpec& spec, const InputSet& inputs, const 
       }
       bool ok = false;
       std::string outside;
+      const size_t component = size_t(c);
+      const bool any_bound = judge.tolerance.has_bounds() || e > 0;
       if (judge.envelope) {
         const size_t at = i * size_t(out_n) + size_t(c);
         const double lo = judge.envelope->lo[at], hi = judge.envelope->hi[at];
         const bool inside = v >= lo && v <= hi;
-        const bool bounds = judge.tolerance.has_bounds() && judge.tolerance.accepts(ulp, abs_error, rel);
+        const bool bounds = any_bound && judge.tolerance.accepts(ulp, abs_error, rel, component, e);
         ok = inside || abs_error == 0 || bounds;
+        needed = needed || (bounds && !inside && e > 0 && !judge.tolerance.accepts(ulp, abs_error, rel, component));
         double ratio = envelope_ratio(v, r, lo, hi);
-        if (judge.tolerance.has_bounds()) ratio = std::min(ratio, judge.tolerance.ratio(ulp, abs_error, rel));
+        if (any_bound) ratio = std::min(ratio, judge.tolerance.ratio(ulp, abs_error, rel, component, e));
         s.max_tolerance_ratio = std::max(s.max_tolerance_ratio, ratio);
         if (!ok) {
           ++s.outside_envelope;
@@ -499,8 +515,10 @@ ErrorStats compare_with(const FunctionSpec& spec, const InputSet& inputs, const 
                     "] (a driver bug, or a mirror unfaithful to its GLSL)";
         }
       } else {
-        s.max_tolerance_ratio = std::max(s.max_tolerance_ratio, judge.tolerance.ratio(ulp, abs_error, rel));
-        ok = judge.tolerance.accepts(ulp, abs_error, rel);
+        s.max_tolerance_ratio =
+            std::max(s.max_tolerance_ratio, judge.tolerance.ratio(ulp, abs_error, rel, component, e));
+        ok = judge.tolerance.accepts(ulp, abs_error, rel, component, e);
+        needed = needed || (ok && e > 0 && !judge.tolerance.accepts(ulp, abs_error, rel, component));
       }
       const bool past_half = judge.half && std::fabs(r) > double(criminowl::kFltMaxHalf);
       s.past_half_range += past_half;
@@ -509,8 +527,13 @@ ErrorStats compare_with(const FunctionSpec& spec, const InputSet& inputs, const 
            ok                 ? "largest abs error"
            : !outside.empty() ? outside
            : past_half        ? "over tolerance (cpu64 past half's 65504)"
+           : e > 0            ? "over tolerance, widened at a decision by " + number(e)
                               : "over tolerance",
            !ok, abs_error);
+    }
+    if (checked) {
+      s.widened += widened;
+      s.widened_needed += needed;
     }
   }
   s.mean_ulp = ulp_count ? ulp_sum / double(ulp_count) : 0;
@@ -524,6 +547,17 @@ ErrorStats compare_with(const FunctionSpec& spec, const InputSet& inputs, const 
 ErrorStats compare(const FunctionSpec& spec, const InputSet& inputs, const std::vector<double>& out,
                    const std::vector<double>& reference) {
   return compare_with(spec, inputs, out, reference, Judgement{spec.error_tolerance});
+}
+
+std::vector<double> widen(const FunctionSpec& spec, const Tolerance& tolerance, const InputSet& inputs) {
+  if (!tolerance.widening) return {};
+  const size_t out_n = size_t(spec.output_components());
+  std::vector<double> extra(inputs.size() * out_n, 0.0);
+  parallel_chunks(inputs.size(), [&](size_t first, size_t last) {
+    for (size_t i = first; i < last; ++i)
+      if (inputs.kinds[i] != SampleKind::Extreme) tolerance.widening(inputs.sample(i), &extra[i * out_n]);
+  });
+  return extra;
 }
 
 Envelope derive_envelope(const FunctionSpec& spec, const InputSet& inputs) {
@@ -596,13 +630,17 @@ std::string describe_sample(const FunctionSpec& spec, const InputSet& inputs, si
 }
 }  // namespace
 
-ErrorStats compare_derived(const FunctionSpec& spec, const InputSet& inputs, const std::vector<double>& out,
-                           const std::vector<double>& reference, const Envelope& envelope) {
+namespace {
+// compare_derived, with the Widening's extra bounds when they are computed already (else null).
+ErrorStats compare_derived_with(const FunctionSpec& spec, const InputSet& inputs, const std::vector<double>& out,
+                                const std::vector<double>& reference, const Envelope& envelope,
+                                const std::vector<double>* extra) {
   const size_t out_n = size_t(spec.output_components());
   if (envelope.lo.size() != inputs.size() * out_n)
     throw std::invalid_argument(spec.name + ": the envelope has " + std::to_string(envelope.lo.size()) +
                                 " values for " + std::to_string(inputs.size() * out_n));
-  ErrorStats s = compare_with(spec, inputs, out, reference, Judgement{spec.error_tolerance, false, false, &envelope});
+  ErrorStats s =
+      compare_with(spec, inputs, out, reference, Judgement{spec.error_tolerance, false, false, &envelope, extra});
   s.derived = true;
   std::vector<double> widths, widths_ulp;
   widths.reserve(inputs.size() * out_n);
@@ -673,6 +711,12 @@ ErrorStats compare_derived(const FunctionSpec& spec, const InputSet& inputs, con
   }
   return s;
 }
+}  // namespace
+
+ErrorStats compare_derived(const FunctionSpec& spec, const InputSet& inputs, const std::vector<double>& out,
+                           const std::vector<double>& reference, const Envelope& envelope) {
+  return compare_derived_with(spec, inputs, out, reference, envelope, nullptr);
+}
 
 double envelope_over_hand(const FunctionSpec& spec, const InputSet& inputs, const std::vector<double>& reference,
                           const Envelope& envelope, const Tolerance& hand) {
@@ -689,7 +733,7 @@ double envelope_over_hand(const FunctionSpec& spec, const InputSet& inputs, cons
       if (!std::isfinite(reach)) continue;
       // The reach in the tolerance's own units, as a sample's error is judged (infinite where the
       // hand tolerance allows nothing, a relative bound at 0: left out).
-      const double over = hand.ratio(reach / criminowl::bound::detail::float_ulp(r), reach, reach / std::fabs(r));
+      const double over = hand.ratio(reach / criminowl::bound::detail::float_ulp(r), reach, reach / std::fabs(r), c);
       if (std::isfinite(over)) worst = std::max(worst, over);
     }
   }
@@ -718,7 +762,7 @@ namespace {
 // sample's envelope: a difference the GLSL rules allow both is no disagreement.
 DifferentialRow compare_paths(const FunctionSpec& spec, const InputSet& inputs, Backend a, Backend b,
                               const std::vector<double>& out_a, const std::vector<double>& out_b,
-                              const Envelope* envelope) {
+                              const Envelope* envelope, const std::vector<double>& extra) {
   const size_t out_n = size_t(spec.output_components());
   const Tolerance& tolerance = spec.error_tolerance;
   const bool integer = spec.result.kind != ScalarKind::Float;
@@ -757,11 +801,14 @@ DifferentialRow compare_paths(const FunctionSpec& spec, const InputSet& inputs, 
       if (abs > row.max_abs) largest = i;
       row.max_abs = std::max(row.max_abs, abs);
       row.max_ulp = std::max(row.max_ulp, ulp);
+      // Next to a decision (the tolerance's Widening) the two paths may take its two sides.
+      const double e = extra.empty() ? 0 : extra[i * out_n + c];
       if (envelope) {
         const size_t at = i * out_n + c;
         const double lo = envelope->lo[at], hi = envelope->hi[at];
-        if (abs > 0 && !(x >= lo && x <= hi && y >= lo && y <= hi) && !tolerance.accepts(ulp, abs, rel)) beyond = true;
-      } else if (abs > 0 && !tolerance.accepts(ulp, abs, rel)) {
+        if (abs > 0 && !(x >= lo && x <= hi && y >= lo && y <= hi) && !tolerance.accepts(ulp, abs, rel, c, e))
+          beyond = true;
+      } else if (abs > 0 && !tolerance.accepts(ulp, abs, rel, c, e)) {
         beyond = true;
       }
     }
@@ -799,6 +846,9 @@ std::vector<CheckRow> check(const std::vector<const FunctionSpec*>& functions, c
     const std::vector<double> reference = evaluate(*spec, Backend::Cpu64, inputs, nullptr);
     std::optional<Envelope> envelope;
     if (spec->error_tolerance.envelope) envelope = derive_envelope(*spec, inputs);
+    // The Widening's extra bounds, once for every backend (empty without one).
+    const std::vector<double> extra = widen(*spec, spec->error_tolerance, inputs);
+    const std::vector<double>* extra_or_null = spec->error_tolerance.widening ? &extra : nullptr;
     std::vector<double> float_mirror;    // cpu32, computed once when a GPU row needs it
     std::vector<double> gl_out, vk_out;  // kept for the differential
     double gl_error = 0, vk_error = 0;
@@ -830,8 +880,9 @@ std::vector<CheckRow> check(const std::vector<const FunctionSpec*>& functions, c
       row.function = spec->name;
       row.backend = backend;
       row.stats = half ? compare_with(*spec, in, out, half_reference, Judgement{half_display_tolerance(), false, true})
-                  : envelope ? compare_derived(*spec, inputs, out, reference, *envelope)
-                             : compare(*spec, inputs, out, reference);
+                  : envelope ? compare_derived_with(*spec, inputs, out, reference, *envelope, extra_or_null)
+                             : compare_with(*spec, inputs, out, reference,
+                                            Judgement{spec->error_tolerance, false, false, nullptr, extra_or_null});
       if (backend_is_gpu(backend) && !half) {
         if (float_mirror.empty()) float_mirror = evaluate(*spec, Backend::Cpu32, inputs, nullptr);
         row.stats.max_abs_vs_cpu32 = max_abs_difference(*spec, inputs, out, float_mirror);
@@ -850,7 +901,7 @@ std::vector<CheckRow> check(const std::vector<const FunctionSpec*>& functions, c
     }
     if (gl_side) {
       DifferentialRow d =
-          compare_paths(*spec, inputs, *gl_side, Backend::Vk, gl_out, vk_out, envelope ? &*envelope : nullptr);
+          compare_paths(*spec, inputs, *gl_side, Backend::Vk, gl_out, vk_out, envelope ? &*envelope : nullptr, extra);
       d.a_max_abs = gl_error;
       d.b_max_abs = vk_error;
       differential->push_back(std::move(d));
@@ -980,6 +1031,8 @@ std::string format_table(const std::vector<CheckRow>& rows) {
   const bool derived = std::any_of(rows.begin(), rows.end(), [](const CheckRow& r) { return r.stats.derived; });
   std::vector<std::string> head = header;
   if (derived) head.insert(head.end() - 2, {"env ulp max/med", "env abs max", "tightness", "undecided"});
+  const bool widening = std::any_of(rows.begin(), rows.end(), [](const CheckRow& r) { return r.stats.widening; });
+  if (widening) head.insert(head.end() - 2, "widened (needed)");
   std::vector<std::vector<std::string>> cells;
   for (const auto& r : rows) {
     const ErrorStats& s = r.stats;
@@ -997,9 +1050,16 @@ std::string format_table(const std::vector<CheckRow>& rows) {
       }
       cells.back().insert(cells.back().end() - 2, extra.begin(), extra.end());
     }
+    if (widening)
+      cells.back().insert(cells.back().end() - 2,
+                          s.widening ? std::to_string(s.widened) + " (" + std::to_string(s.widened_needed) + ")" : "-");
   }
   std::ostringstream out;
   out << format_columns(head, cells);
+  if (widening)
+    out << "  widened: checked samples next to a decision of the function (an octave's noise sign, a clamp) that a "
+           "float evaluation may take the other way, whose bound the function widens by the jump there; needed: "
+           "those whose error passed by the widening alone\n";
   if (derived)
     out << "  env: the GLSL precision envelope's width hi - lo over the decided samples (max and median; ULP at the "
            "cpu64 value, where |cpu64| >= 2^-20); tightness: its max over the max abs error; undecided: samples that "
@@ -1036,7 +1096,8 @@ std::string format_csv(const std::vector<CheckRow>& rows) {
   std::ostringstream out;
   out << "function,backend,samples,checked,max_ulp,mean_ulp,max_abs,max_rel,max_abs_vs_cpu32,nan,inf,out_of_range,"
          "over_tolerance,tolerance,pass,seconds,derived_max_width,derived_median_width,derived_max_width_ulp,"
-         "derived_median_width_ulp,tightness,undecided,lost,outside_envelope,ill_conditioned,widest_cause\n";
+         "derived_median_width_ulp,tightness,undecided,lost,outside_envelope,ill_conditioned,widest_cause,widened,"
+         "widened_needed\n";
   for (const auto& r : rows) {
     const ErrorStats& s = r.stats;
     out << r.function << "," << backend_name(r.backend) << "," << s.samples << "," << s.checked << ","
@@ -1052,6 +1113,10 @@ std::string format_csv(const std::vector<CheckRow>& rows) {
     } else {
       out << ",,,,,,,,,,";
     }
+    if (s.widening)
+      out << "," << s.widened << "," << s.widened_needed;
+    else
+      out << ",,";
     out << "\n";
   }
   return out.str();

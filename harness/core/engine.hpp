@@ -171,6 +171,11 @@ struct ErrorStats {
   // ill_conditioned_inputs holds the first kDifferentialInputs, worst first).
   size_t ill_conditioned = 0;
   std::vector<std::string> ill_conditioned_inputs;
+  // The tolerance's Widening (filled when it has one, Tolerance::widened): `widened` counts the
+  // checked samples next to a decision, whose bound some component widens, and `widened_needed`
+  // those of them with a component whose error passed by the widening alone (over the plain bound).
+  bool widening = false;
+  size_t widened = 0, widened_needed = 0;
   // The checked sample with the largest abs error (or the first NaN/Inf or out-of-range sample).
   std::optional<size_t> worst;
   std::string worst_reason;
@@ -190,6 +195,10 @@ double half_ulp_distance(double value, double reference);
 // Non-finite results at the extreme samples (float inputs past half's 65504 are infinite in half)
 // are counted and reported, not failures; in the domain they fail.
 const Tolerance& half_display_tolerance();
+
+// Each sample's extra absolute bounds from `tolerance`'s Widening (output_components() per sample,
+// in order), computed on every hardware thread; empty when the tolerance has no Widening.
+std::vector<double> widen(const FunctionSpec& spec, const Tolerance& tolerance, const InputSet& inputs);
 
 ErrorStats compare(const FunctionSpec& spec, const InputSet& inputs, const std::vector<double>& out,
                    const std::vector<double>& reference);

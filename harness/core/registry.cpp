@@ -16,16 +16,22 @@ std::string ValueType::glsl() const {
   return vector[k] + std::to_string(components);
 }
 
-bool Tolerance::accepts(double ulp_error, double abs_error, double rel_error) const {
+bool Tolerance::accepts(double ulp_error, double abs_error, double rel_error, size_t component, double extra) const {
   if (abs_error == 0) return true;
-  return (ulp > 0 && ulp_error <= ulp) || (abs > 0 && abs_error <= abs) || (rel > 0 && rel_error <= rel);
+  const double a = abs_bound(component) + extra;
+  return (ulp > 0 && ulp_error <= ulp) || (a > 0 && abs_error <= a) || (rel > 0 && rel_error <= rel);
 }
 
-double Tolerance::ratio(double ulp_error, double abs_error, double rel_error) const {
+bool Tolerance::has_bounds() const {
+  return ulp > 0 || abs > 0 || rel > 0 || std::any_of(abs_each.begin(), abs_each.end(), [](double a) { return a > 0; });
+}
+
+double Tolerance::ratio(double ulp_error, double abs_error, double rel_error, size_t component, double extra) const {
   if (abs_error == 0) return 0;
+  const double a = abs_bound(component) + extra;
   double r = INFINITY;
   if (ulp > 0) r = std::min(r, ulp_error / ulp);
-  if (abs > 0) r = std::min(r, abs_error / abs);
+  if (a > 0) r = std::min(r, abs_error / a);
   if (rel > 0) r = std::min(r, rel_error / rel);
   return r;
 }
@@ -37,7 +43,11 @@ std::string Tolerance::describe() const {
     out << ulp << " ulp";
     sep = " | ";
   }
-  if (abs > 0) {
+  if (!abs_each.empty()) {
+    out << sep << "abs ";
+    for (size_t c = 0; c < abs_each.size(); ++c) out << (c ? "/" : "") << abs_each[c];
+    sep = " | ";
+  } else if (abs > 0) {
     out << sep << "abs " << abs;
     sep = " | ";
   }
@@ -45,8 +55,9 @@ std::string Tolerance::describe() const {
     out << sep << "rel " << rel;
   }
   const std::string text = out.str();
-  if (envelope) return text.empty() ? "derived" : "derived | " + text;
-  return text.empty() ? "exact" : text;
+  const std::string widened = widening ? " + decisions" : "";
+  if (envelope) return (text.empty() ? "derived" : "derived | " + text) + widened;
+  return (text.empty() ? "exact" : text) + widened;
 }
 
 Tolerance parse_tolerance(const std::string& text) {
@@ -184,6 +195,9 @@ void FunctionSpec::validate() const {
     if (int(e.values.size()) != n) fail("extreme \"" + e.name + "\" has the wrong number of components");
   if (documented_range && !(documented_range->lo <= documented_range->hi)) fail("result range is empty");
   if (error_tolerance.reason.empty()) fail("tolerance without a reason");
+  if (!error_tolerance.abs_each.empty() && int(error_tolerance.abs_each.size()) != result.components)
+    fail("tolerance has " + std::to_string(error_tolerance.abs_each.size()) + " absolute bounds for " +
+         std::to_string(result.components) + " result components");
   if (sweep_magnitude && (args[0].type.kind != ScalarKind::Float || args[0].type.components < 2))
     fail("a magnitude sweep needs a vec2..vec4 position as the first argument");
 }

@@ -75,6 +75,18 @@ struct Domain {
   bool generic_extremes = true;
 };
 
+// A function's widening of its tolerance at its decisions, sample by sample (Tolerance::widened).
+// A comparison whose two sides give results a jump apart (the sign of an octave's noise in
+// turbulence's gradient, a clamp that sets a gradient to 0) is a decision a float evaluation may
+// take the other way from the double reference wherever the compared value lies within the float
+// error of the threshold; there the result may be off by the jump, which no bound on rounding
+// covers. Given a sample's components (the exact float inputs, in double), the widening writes one
+// extra absolute bound per result component into `extra`: the jump of each decision the float
+// evaluation may take the other way, computed in double, and 0 where no decision is that close. It
+// must be sound: a float path of a conforming GPU is within the plain bound plus the extra of the
+// double path. It must be a pure function (check calls it from every hardware thread at once).
+using Widening = std::function<void(const double* in, double* extra)>;
+
 // A sample passes when any one bound holds: ulp <= ulp, or abs <= abs, or rel <= rel. A bound of 0
 // is not used (except that an exact result always passes).
 //
@@ -82,14 +94,26 @@ struct Domain {
 // mirror on criminowl::bound::Derived derives from the GLSL 4.60 precision rules for the same
 // float inputs (criminowl/bound.hpp); outside, no conforming implementation could have returned
 // it. Combined with bounds ("derived,abs:1e-6"), a sample passes when it is inside or within one.
+//
+// Tolerance::absolute_each() sets one absolute bound per result component, for a vec4 of a value
+// and its gradient whose scales are far apart. widened() adds a Widening: component c passes when
+// its absolute error is within its absolute bound plus the sample's extra bound there.
 struct Tolerance {
   double ulp = 0;
   double abs = 0;
   double rel = 0;
   std::string reason;
   bool envelope = false;  // the derived envelope (Tolerance::derived())
+  // One absolute bound per result component, in place of `abs` (empty: `abs` for each).
+  std::vector<double> abs_each{};
+  Widening widening{};  // empty: no sample is widened
 
   static Tolerance absolute(double abs, std::string reason) { return {0, abs, 0, std::move(reason)}; }
+  static Tolerance absolute_each(std::vector<double> abs, std::string reason) {
+    Tolerance t{0, 0, 0, std::move(reason)};
+    t.abs_each = std::move(abs);
+    return t;
+  }
   static Tolerance ulps(double ulp, std::string reason) { return {ulp, 0, 0, std::move(reason)}; }
   static Tolerance derived(std::string reason = "the GLSL 4.60 precision envelope of the mirror's operations") {
     return {0, 0, 0, std::move(reason), true};
@@ -102,15 +126,30 @@ struct Tolerance {
     rel = r;
     return *this;
   }
+  Tolerance& or_absolute(double a) {
+    abs = a;
+    return *this;
+  }
+  Tolerance& widened(Widening w) {
+    widening = std::move(w);
+    return *this;
+  }
 
-  // The hand-set bounds (not the envelope, which compare() applies per sample).
-  bool accepts(double ulp_error, double abs_error, double rel_error) const;
-  bool has_bounds() const { return ulp > 0 || abs > 0 || rel > 0; }
+  // The absolute bound of result component `component` (abs_each's, or abs).
+  double abs_bound(size_t component) const {
+    return abs_each.empty() ? abs : component < abs_each.size() ? abs_each[component] : 0;
+  }
+  // The hand-set bounds (not the envelope, which compare() applies per sample), for result
+  // component `component`, its absolute bound widened by `extra` (the sample's Widening there).
+  bool accepts(double ulp_error, double abs_error, double rel_error, size_t component = 0, double extra = 0) const;
+  bool has_bounds() const;
   // How far into the tolerance an error goes: the smallest of error / bound over the bounds set
   // (a sample passes when one holds), so <= 1 passes, and 0 for an exact result; infinite when no
   // bound is set. The datasheet's accuracy axis: comparable across functions where raw ULP is not.
-  double ratio(double ulp_error, double abs_error, double rel_error) const;
-  std::string describe() const;  // "abs 2e-06", "4 ulp | abs 1e-06", "derived" or "derived | abs 1e-06"
+  double ratio(double ulp_error, double abs_error, double rel_error, size_t component = 0, double extra = 0) const;
+  // "abs 2e-06", "4 ulp | abs 1e-06", "derived", "derived | abs 1e-06", "abs 0.0013/0.25/0.25/0.25",
+  // and " + decisions" after any of them where a Widening is set.
+  std::string describe() const;
 };
 
 // A tolerance from its text: "ulp:N", "abs:X", "rel:X" or "derived", or several joined by commas ("ulp:4,abs:1e-6");

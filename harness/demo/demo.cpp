@@ -301,6 +301,30 @@ class ScaledTarget {
   int width_ = 0, height_ = 0;
 };
 
+// --ssaa N in the window: the mean of N x N offscreen renders (OwlRenderer::render, 4x MSAA),
+// tone-mapped and encoded on the CPU as `criminowl render` writes them, copied into the bound
+// framebuffer. N^2 times the draw: a still to look at, not an interactive rate.
+void draw_supersampled(OwlRenderer& owl, const RenderParams& params, float frame, int w, int h) {
+  GLint target = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+  const Image image = owl.render(params, frame, w, h, 4);
+  const std::vector<float> display = display_encode(image);
+  std::vector<float> rows(display.size());  // GL's rows, bottom up
+  const size_t row = size_t(w) * 3;
+  for (int y = 0; y < h; ++y) std::copy_n(&display[size_t(h - 1 - y) * row], row, &rows[size_t(y) * row]);
+  GLuint texture = 0, fbo = 0;
+  glCreateTextures(GL_TEXTURE_2D, 1, &texture);
+  glTextureStorage2D(texture, 1, GL_RGBA8, w, h);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTextureSubImage2D(texture, 0, 0, 0, w, h, GL_RGB, GL_FLOAT, rows.data());
+  glCreateFramebuffers(1, &fbo);
+  glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, texture, 0);
+  glBlitNamedFramebuffer(fbo, GLuint(target), 0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glDeleteFramebuffers(1, &fbo);
+  glDeleteTextures(1, &texture);
+  glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
+}
+
 // The owl into the window's back buffer at the rung's quality, through `target`: at full quality
 // the window's size (copied 1:1, so the screenshot is what `criminowl render --msaa 1` draws, and
 // the frame can be shown again without drawing it), else the rung's share of it, scaled up. Timed
@@ -322,7 +346,10 @@ void draw_owl(OwlRenderer& owl, DemoState& state, const QualityRung& rung, Scale
   const bool time_gpu = !gpu.pending();
   if (time_gpu) gpu.begin();
   const auto start = Clock::now();
-  owl.draw(params, state.frame, w, h, true);
+  if (state.options.ssaa > 1)
+    draw_supersampled(owl, params, state.frame, w, h);
+  else
+    owl.draw(params, state.frame, w, h, true);
   state.times.submit = ms_since(start);
   if (time_gpu) gpu.end();
   state.times.finish = owl.times().draw * 1e3;

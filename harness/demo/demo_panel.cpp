@@ -202,6 +202,15 @@ bool scene_section(DemoState& state) {
     options_changed |= ImGui::RadioButton("7 taps", &gradient, 1);
     o.wood_gradient = gradient ? WoodGradient::Taps : WoodGradient::Analytic;
   }
+  // --aa: the patterns filtered to the pixel's footprint, or point-sampled.
+  int aa = o.aa == ShadingAa::None ? 1 : 0;
+  options_changed |= ImGui::RadioButton("filtered (aa analytic)", &aa, 0);
+  ImGui::SameLine();
+  options_changed |= ImGui::RadioButton("point sampled (aa none)", &aa, 1);
+  o.aa = aa ? ShadingAa::None : ShadingAa::Analytic;
+  // --ssaa: N x N offscreen renders averaged, the ground truth (N^2 times the draw).
+  ImGui::SliderInt("supersampling N x N", &o.ssaa, 1, 8);
+  options_changed |= ImGui::IsItemDeactivatedAfterEdit();
   if (o.texture == TextureSource::Baked) {
     int sparse = o.sparse ? 1 : 0;
     options_changed |= ImGui::RadioButton("dense", &sparse, 0);

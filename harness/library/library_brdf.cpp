@@ -17,6 +17,7 @@
 #include "criminowl/brdf/G_Smith.hpp"
 #include "criminowl/brdf/V_SmithGGXCorrelated_Perceptual.hpp"
 #include "criminowl/brdf/cookTorrance.hpp"
+#include "criminowl/brdf/specularAARoughness.hpp"
 #include "harness/core/registry.hpp"
 #include "harness/library/tolerances_brdf.hpp"
 
@@ -33,6 +34,8 @@ constexpr double kNoDirection = 1e-6;
 // F_Dielectric's canonicalizer moves a cosine this much (relative) past the band's edge, so that
 // rounding it to float (2^-24 relative) cannot bring it back in.
 constexpr double kBandNudge = 1e-6;
+// FLT_MAX as a double: the largest finite input.
+constexpr double kFltMax = 3.4028234663852886e38;
 
 std::string label(double x) {
   char buf[32];
@@ -113,6 +116,26 @@ void register_brdf(Registry& registry) {
           .result_range(0, tol::kDGGXPerceptualPeak * tol::kBoundRoom)
           .tolerance(Tolerance::ulps(tol::kDGGXPerceptualUlp, "d without cancellation 3u, pi d d 7.5u, GLSL's / 5u"));
   registry.add(cosine_grid(d, 1, grid_roughnesses(), "roughness"));
+
+  registry.add(
+      define<float(float, glm::vec3, glm::vec3, float)>(
+          "specularAARoughness", "criminowl/brdf/specularAARoughness.glsl",
+          {"roughness", "dndx", "dndy", "slopeVariance"},
+          [](auto r, auto dndx, auto dndy, auto v) { return criminowl::specularAARoughness(r, dndx, dndy, v); })
+          .describe("roughness widened by the pixel's normal variance: (r^4 + min(2 (sigma^2 + v), 0.18))^(1/4)")
+          // Normal derivatives up to 0.5 per pixel per axis (a sphere of 4 pixels' radius), slope
+          // variances up to 0.1 (the kernel's cap at 0.18 is reached inside the domain).
+          .domain({{0, 1}, {-0.5, 0.5}, {-0.5, 0.5}, {-0.5, 0.5}, {-0.5, 0.5}, {-0.5, 0.5}, {-0.5, 0.5}, {0, 0.1}})
+          .extreme("no variance, roughness 0", {0, 0, 0, 0, 0, 0, 0, 0})
+          .extreme("roughness negative", {-1, 0.01, 0, 0, 0, 0.01, 0, 0})
+          .extreme("roughness above 1", {3, 0.01, 0, 0, 0, 0.01, 0, 0})
+          .extreme("derivatives huge (a silhouette)", {0.2, 1e30, -1e30, 1e30, 1e30, 0, 0, 0})
+          .extreme("derivatives FLT_MAX", {0.2, kFltMax, kFltMax, kFltMax, -kFltMax, -kFltMax, -kFltMax, 0})
+          .extreme("slope variance negative", {0.4, 0, 0, 0, 0, 0, 0, -1})
+          .extreme("slope variance FLT_MAX", {0.4, 0, 0, 0, 0, 0, 0, kFltMax})
+          .result_range(0, 1)
+          .tolerance(Tolerance::absolute(tol::kSpecularAARoughnessAbs,
+                                         "a few roundings on alpha'^2 in [0, 1], divided by 4 by the fourth root")));
 
   FunctionSpec g1 = define<float(float, float)>("G_SchlickGGX", "criminowl/brdf/G_SchlickGGX.glsl", {"NoX", "k"},
                                                 [](auto NoX, auto k) { return criminowl::G_SchlickGGX(NoX, k); })

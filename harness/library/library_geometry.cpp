@@ -8,6 +8,7 @@
 #include "criminowl/geometry/blendTessellation.hpp"
 #include "criminowl/geometry/eyeCoordinates.hpp"
 #include "criminowl/geometry/eyeDisplacement.hpp"
+#include "criminowl/geometry/filteredEyeDisplacement.hpp"
 #include "criminowl/geometry/eyeMask.hpp"
 #include "criminowl/geometry/flatTessellation.hpp"
 #include "criminowl/geometry/morphBlend.hpp"
@@ -301,6 +302,42 @@ void register_geometry(Registry& registry) {
           .extreme("centre of the eye", {0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 1, 0, 0.5, 0.05, 0.06, 0.04, 1, 1, 0.02})
           .tolerance(Tolerance::absolute(tol::kEyeDisplacementAbs,
                                          "depth 0.1 times eye's 1e-3 and q's error times the slopes")));
+
+  registry.add(
+      frame_extremes(
+          define<float(Vec3, Vec3, Vec3, Vec3, float, float, float, float, float, float, float, float)>(
+              "filteredEyeDisplacement", "criminowl/geometry/filteredEyeDisplacement.glsl",
+              {"p", "centre", "axis", "up", "radius", "fuzz", "gap", "thickness", "warp", "exponent", "depth", "width"},
+              [](auto p, auto centre, auto axis, auto up, auto radius, auto fuzz, auto gap, auto thickness, auto warp,
+                 auto exponent, auto depth, auto width) {
+                return criminowl::filteredEyeDisplacement(p, centre, axis, up, radius, fuzz, gap, thickness, warp,
+                                                          exponent, depth, width);
+              })
+              .describe("eyeDisplacement with its rings box-filtered over a footprint (object units)")
+              // eyeDisplacement's domain, and footprints from 0 to 0.05 object units (a pixel of
+              // the default camera is about 0.003), cubed: most small.
+              .domain({{-1.1, 1.1}, {-1.1, 1.1}, {-1.1, 1.1}, {-1, 1},  {-1, 1},  {-1, 1},   {-1, 1},
+                       {-1, 1},     {-1, 1},     {-1, 1},     {-1, 1},  {-1, 1},  {0.25, 1}, {0.05, 0.5},
+                       {0.05, 0.5}, {0.05, 0.5}, {0, 0.5},    {0.5, 1}, {0, 0.1}, {0, 1}})
+              .canonicalize([](double* v) {
+                double* points[] = {v};
+                to_eye_frame(points, 1, v + 3, v + 6, v + 9, v[12]);
+                v[19] = 0.05 * v[19] * v[19] * v[19];
+              }),
+          {0.3, -0.2, 0.1}, {0.05, 0.06, 0.04, 0.6, 0.8, 0.02, 0.003})
+          .extreme("width 0", {0.1, 0.1, 0, 0, 0, 0, 0, 0, 1, 0, 1, 0, 0.5, 0.05, 0.06, 0.04, 0.6, 0.8, 0.02, 0})
+          .extreme("width negative",
+                   {0.1, 0.1, 0, 0, 0, 0, 0, 0, 1, 0, 1, 0, 0.5, 0.05, 0.06, 0.04, 0.6, 0.8, 0.02, -0.003})
+          .extreme("width FLT_MAX",
+                   {0.1, 0.1, 0, 0, 0, 0, 0, 0, 1, 0, 1, 0, 0.5, 0.05, 0.06, 0.04, 0.6, 0.8, 0.02, kFltMaxD})
+          .extreme("width over a tiny radius",
+                   {1e-31, 0, 0, 0, 0, 0, 0, 0, 1, 0, 1, 0, 1e-30, 0.05, 0.06, 0.04, 0.6, 0.8, 0.02, 0.01})
+          .extreme("depth FLT_MAX",
+                   {0.1, 0.1, 0, 0, 0, 0, 0, 0, 1, 0, 1, 0, 0.5, 0.05, 0.06, 0.04, 0.6, 0.8, kFltMaxD, 0.003})
+          .extreme("centre of the eye", {0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 1, 0, 0.5, 0.05, 0.06, 0.04, 1, 1, 0.02, 0.003})
+          .tolerance(Tolerance::absolute(tol::kEyeDisplacementAbs,
+                                         "eyeDisplacement's: depth 0.1 times filteredeye's error, its slope at most "
+                                         "eye's")));
 
   registry.add(
       define<float(float, float)>("tessLevel", "criminowl/geometry/tessLevel.glsl", {"mask", "maxLevel"},

@@ -8,6 +8,7 @@
 
 #include "criminowl/noise/fbm.hpp"
 #include "criminowl/noise/fbmd.hpp"
+#include "criminowl/noise/fbmdfiltered.hpp"
 #include "criminowl/noise/fbmfiltered.hpp"
 #include "criminowl/noise/gradientnoised.hpp"
 #include "criminowl/noise/turbulenced.hpp"
@@ -17,6 +18,7 @@
 #include "criminowl/noise/turbulence.hpp"
 #include "harness/core/registry.hpp"
 #include "harness/library/tolerances_noise.hpp"
+#include "harness/library/widening_noise.hpp"
 
 namespace criminowl::harness {
 
@@ -153,10 +155,12 @@ void register_noise(Registry& registry) {
           .domain({{-kNoiseBox, kNoiseBox}, {-kNoiseBox, kNoiseBox}, {-kNoiseBox, kNoiseBox}, {0, 8}, {1, 2}, {0, 1}})
           .canonicalize(limit_finest_octave)
           // A float and a double n of opposite signs near an octave's zero surface flip that
-          // octave's gradient: no absolute bound holds there, the envelope does (it keeps both
-          // signs where n's envelope straddles 0).
-          .tolerance(
-              Tolerance::derived("the GLSL envelope: both signs of an octave's gradient where its n straddles 0"));
+          // octave's gradient: no absolute bound holds there. The widening adds the jump where an
+          // octave's double n lies within the float's error of 0 (widening_noise.hpp).
+          .tolerance(Tolerance::absolute_each({tol::kTurbulenceAbs, tol::kTurbulencedGradientAbs,
+                                               tol::kTurbulencedGradientAbs, tol::kTurbulencedGradientAbs},
+                                              "turbulence's value; fbmd's gradient; the jump where a sign may flip")
+                         .widened(widening::turbulenced_widening));
   registry.add(octave_extremes(turbulenced));
 
   FunctionSpec fbmfiltered =
@@ -181,6 +185,91 @@ void register_noise(Registry& registry) {
           .tolerance(
               Tolerance::absolute(tol::kTurbulenceAbs, "turbulence's: each octave's error weighted by its fade"));
   registry.add(footprint_noise(turbulencefiltered));
+
+  FunctionSpec fbmdfiltered =
+      define<glm::vec4(glm::vec3, float, float, float, float)>(
+          "fbmdfiltered", "criminowl/noise/fbmdfiltered.glsl", {"p", "octaves", "lacunarity", "gain", "footprint"},
+          [](auto p, auto octaves, auto lacunarity, auto gain, auto footprint) {
+            return criminowl::fbmdfiltered(p, octaves, lacunarity, gain, footprint);
+          })
+          .describe("fbmd with the octaves finer than the footprint faded (value to 0, gradient with it)")
+          // fbmd's domain (octaves <= 8, lacunarity <= 2, where kFbmdAbs holds) and footprints
+          // from 0 to half a cell of the first octave, cubed.
+          .domain({{-kNoiseBox, kNoiseBox},
+                   {-kNoiseBox, kNoiseBox},
+                   {-kNoiseBox, kNoiseBox},
+                   {0, 8},
+                   {1, 2},
+                   {0, 1},
+                   {0, 1}})
+          .canonicalize([](double* v) {
+            limit_finest_octave(v);
+            v[6] = 0.5 * v[6] * v[6] * v[6];
+          })
+          .extreme("footprint 0", {0.3, 0.6, 0.9, 8, 2, 0.5, 0})
+          .extreme("footprint negative", {0.3, 0.6, 0.9, 8, 2, 0.5, -0.01})
+          .extreme("footprint denormal", {0.3, 0.6, 0.9, 8, 2, 0.5, 1e-40})
+          .extreme("footprint huge", {0.3, 0.6, 0.9, 8, 2, 0.5, kHuge})
+          .extreme("footprint FLT_MAX", {0.3, 0.6, 0.9, 8, 2, 0.5, kFltMaxD})
+          .extreme("p huge", {kHuge, -kHuge, kHuge, 8, 2, 0.5, 0.01})
+          .tolerance(Tolerance::absolute(tol::kFbmdAbs, "fbmd's: each octave's error weighted by its fade <= 1"));
+  registry.add(fbmdfiltered);
+
+  FunctionSpec turbulencedfiltered =
+      define<glm::vec4(glm::vec3, float, float, float, float)>(
+          "turbulencedfiltered", "criminowl/noise/fbmdfiltered.glsl",
+          {"p", "octaves", "lacunarity", "gain", "footprint"},
+          [](auto p, auto octaves, auto lacunarity, auto gain, auto footprint) {
+            return criminowl::turbulencedfiltered(p, octaves, lacunarity, gain, footprint);
+          })
+          .describe("turbulenced with the octaves finer than the footprint faded (value to E|n|, gradient with it)")
+          .domain({{-kNoiseBox, kNoiseBox},
+                   {-kNoiseBox, kNoiseBox},
+                   {-kNoiseBox, kNoiseBox},
+                   {0, 8},
+                   {1, 2},
+                   {0, 1},
+                   {0, 1}})
+          .canonicalize([](double* v) {
+            limit_finest_octave(v);
+            v[6] = 0.5 * v[6] * v[6] * v[6];
+          })
+          .extreme("footprint 0", {0.3, 0.6, 0.9, 8, 2, 0.5, 0})
+          .extreme("footprint negative", {0.3, 0.6, 0.9, 8, 2, 0.5, -0.01})
+          .extreme("footprint huge", {0.3, 0.6, 0.9, 8, 2, 0.5, kHuge})
+          .extreme("footprint FLT_MAX", {0.3, 0.6, 0.9, 8, 2, 0.5, kFltMaxD})
+          .extreme("p huge", {kHuge, -kHuge, kHuge, 8, 2, 0.5, 0.01})
+          // turbulenced's: each octave's term weighted by its fade v <= 1, and its widening taken
+          // at v = 1 (every octave evaluated), which bounds the faded octaves' jumps v times theirs
+          // from above: sound, and a little wider than needed where octaves are faded.
+          .tolerance(Tolerance::absolute_each({tol::kTurbulenceAbs, tol::kTurbulencedGradientAbs,
+                                               tol::kTurbulencedGradientAbs, tol::kTurbulencedGradientAbs},
+                                              "turbulenced's, each octave weighted by its fade <= 1")
+                         .widened(widening::turbulenced_widening));
+  registry.add(turbulencedfiltered);
+
+  registry.add(
+      define<float(float, float, float, float)>(
+          "noiseFadedVariance", "criminowl/noise/fbmdfiltered.glsl", {"octaves", "lacunarity", "gain", "footprint"},
+          [](auto octaves, auto lacunarity, auto gain, auto footprint) {
+            return criminowl::noiseFadedVariance(octaves, lacunarity, gain, footprint);
+          })
+          .describe("E|grad|^2 of the octaves a footprint faded out (1.3834 per unit-amplitude octave at f^2)")
+          .domain({{0, 12}, {1, 4}, {0, 1}, {0, 1}})
+          .canonicalize([](double* v) { v[3] = v[3] * v[3] * v[3]; })
+          .extreme("footprint 0", {8, 2, 0.5, 0})
+          .extreme("footprint negative", {8, 2, 0.5, -0.1})
+          .extreme("footprint FLT_MAX", {8, 2, 0.5, kFltMaxD})
+          .extreme("footprint FLT_MAX, lacunarity 16, gain 1", {12, 16, 1, kFltMaxD})
+          .extreme("octaves huge", {kHuge, 2, 0.5, 0.01})
+          // The fade's smoothstep starts at footprint f = 1/2, where t = (x - 1/2) / 1 cancels:
+          // near the start its relative error is unbounded and its absolute one scales with f^2, so
+          // no fixed bound fits every octave count and lacunarity; the envelope (cheap here: no
+          // noise) follows each sample.
+          // Or within the squares a stage may flush (gl-frag's fragment stage flushes denormals).
+          .tolerance(Tolerance::derived("the GLSL envelope of the fades' smoothsteps and the squares' sum, or the "
+                                        "denormal squares a stage may flush")
+                         .or_absolute(tol::kFlushedSquaresAbs)));
 
   FunctionSpec turbulence =
       define<float(glm::vec3, float, float, float)>("turbulence", "criminowl/noise/turbulence.glsl",

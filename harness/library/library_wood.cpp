@@ -1,6 +1,7 @@
 // Registers the wood layers (glsl/criminowl/wood/). The registry passes float and vecN arguments
 // only, so what is registered are the wrappers with the paper's look, woodDefaults(): the
-// composite woodDefault(p) and one per layer, woodBaseDefault(p) ... woodChipsDefault(p), over the
+// composite woodDefault(p) and one per layer, woodBaseDefault(p) ... woodChipsDefault(p), and their
+// analytic-gradient twins wooddDefault(p), woodBasedDefault(p) ... woodChipsdDefault(p), over the
 // box the owl's rest positions fill. The WoodParams themselves are checked through an SSBO by
 // tests/wood/WoodParams_test.cpp, and arbitrary parameters by tests/wood/wood_test.cpp.
 #include "criminowl/wood/wood.hpp"
@@ -9,8 +10,10 @@
 #include "criminowl/wood/woodChips.hpp"
 #include "criminowl/wood/woodScratches.hpp"
 #include "criminowl/wood/woodVeins.hpp"
+#include "criminowl/wood/woodd.hpp"
 #include "harness/core/registry.hpp"
 #include "harness/library/tolerances_wood.hpp"
+#include "harness/library/widening_wood.hpp"
 
 namespace criminowl::harness {
 
@@ -23,7 +26,7 @@ constexpr double kBox = tol::kWoodBox;
 
 // The position extremes every wood function shares (the generic set adds each value of docs/design.md's
 // extreme list on each component and on all three).
-FunctionSpec& position_extremes(FunctionSpec& spec) {
+FunctionSpec& extremes(FunctionSpec& spec) {
   return spec.extreme("origin", {0, 0, 0})
       .extreme("tiny", {kTiny, -kTiny, kTiny})
       .extreme("huge", {kHuge, -kHuge, kHuge})
@@ -31,9 +34,11 @@ FunctionSpec& position_extremes(FunctionSpec& spec) {
       .extreme("FLT_MAX corner", {kFltMaxD, kFltMaxD, kFltMaxD})
       .extreme("-FLT_MAX corner", {-kFltMaxD, -kFltMaxD, -kFltMaxD})
       .extreme("FLT_MAX, -FLT_MAX and 0", {kFltMaxD, -kFltMaxD, 0})
-      .extreme("one noise period out at the scratch frequency", {65536.0 / 24, 0.5, -65536.0 / 24})
-      .magnitude_sweep();
+      .extreme("one noise period out at the scratch frequency", {65536.0 / 24, 0.5, -65536.0 / 24});
 }
+
+// With the sweep of precision at large coordinates.
+FunctionSpec& position_extremes(FunctionSpec& spec) { return extremes(spec).magnitude_sweep(); }
 
 // A layer's float over the owl's box: in [0, 1] for every finite p.
 FunctionSpec layer(FunctionSpec spec, const char* summary, double abs, const char* reason) {
@@ -42,6 +47,51 @@ FunctionSpec layer(FunctionSpec spec, const char* summary, double abs, const cha
       .result_range(0, 1)
       .tolerance(Tolerance::absolute(abs, reason));
   return position_extremes(spec);
+}
+
+// A layer's (or the height's) vec4(value, gradient) over the owl's box: the value's bound and the
+// gradient's, per axis, and the widening at its decisions where it has any. No magnitude sweep (fbmd
+// and turbulenced have none either): the values' registrations above sweep the same noise.
+FunctionSpec gradient_layer(FunctionSpec spec, const char* summary, double value_abs, tol::wood_detail::Axes gradient,
+                            const char* reason, Widening widening = {}) {
+  Tolerance t = Tolerance::absolute_each({value_abs, gradient.x, gradient.y, gradient.z}, reason);
+  if (widening) t.widened(std::move(widening));
+  spec.describe(summary).domain({{-kBox, kBox}, {-kBox, kBox}, {-kBox, kBox}}).tolerance(std::move(t));
+  return extremes(spec);
+}
+
+// woodd's registrations: the height and each layer, with their gradients.
+void register_wood_gradients(Registry& registry) {
+  using glm::vec3;
+  using glm::vec4;
+  registry.add(gradient_layer(define<vec4(vec3)>("woodBasedDefault", "criminowl/wood/woodd.glsl", {"p"},
+                                                 [](auto p) { return criminowl::woodBasedDefault(p); }),
+                              "woodBaseDefault with its gradient: (lightness, d/dx, d/dy, d/dz)", tol::kWoodBaseAbs,
+                              tol::kWoodBasedGradientAbs, "woodBase's; fbmd's gradient through the ramp"));
+  registry.add(gradient_layer(define<vec4(vec3)>("woodBrushdDefault", "criminowl/wood/woodd.glsl", {"p"},
+                                                 [](auto p) { return criminowl::woodBrushdDefault(p); }),
+                              "woodBrushDefault with its gradient (turbulenced through the warp; 0 where clamped)",
+                              tol::kWoodBrushAbs, tol::kWoodBrushdGradientAbs,
+                              "woodBrush's; turbulenced's gradient through the warp, the jumps at its decisions",
+                              widening::wood_brushd_widening));
+  registry.add(gradient_layer(define<vec4(vec3)>("woodScratchesdDefault", "criminowl/wood/woodd.glsl", {"p"},
+                                                 [](auto p) { return criminowl::woodScratchesdDefault(p); }),
+                              "woodScratchesDefault with its gradient", tol::kWoodScratchesAbs,
+                              tol::kWoodScratchesdGradientAbs, "woodScratches'; fbmd's gradient through the ramp"));
+  registry.add(gradient_layer(define<vec4(vec3)>("woodVeinsdDefault", "criminowl/wood/woodd.glsl", {"p"},
+                                                 [](auto p) { return criminowl::woodVeinsdDefault(p); }),
+                              "woodVeinsDefault with its gradient", tol::kWoodVeinsAbs, tol::kWoodVeinsdGradientAbs,
+                              "woodVeins'; fbmd's gradient through the ramp"));
+  registry.add(gradient_layer(define<vec4(vec3)>("woodChipsdDefault", "criminowl/wood/woodd.glsl", {"p"},
+                                                 [](auto p) { return criminowl::woodChipsdDefault(p); }),
+                              "woodChipsDefault with its gradient", tol::kWoodChipsAbs, tol::kWoodChipsdGradientAbs,
+                              "woodChips'; fbmd's gradient through the ramp"));
+  registry.add(gradient_layer(define<vec4(vec3)>("wooddDefault", "criminowl/wood/woodd.glsl", {"p"},
+                                                 [](auto p) { return criminowl::wooddDefault(p); }),
+                              "the owl's wood height with its analytic gradient: (height, dh/dx, dh/dy, dh/dz)",
+                              tol::kWoodHeightAbs, tol::kWooddGradientAbs,
+                              "wood's height; the layers' gradient bounds by their weights, the brush's jumps",
+                              widening::woodd_widening));
 }
 
 }  // namespace
@@ -83,6 +133,7 @@ void register_wood(Registry& registry) {
                                .tolerance(Tolerance::absolute(
                                    tol::kWoodAbs, "albedo: each layer's error times its colour contrast, summed"));
   registry.add(position_extremes(composite));
+  register_wood_gradients(registry);
 }
 
 }  // namespace criminowl::harness

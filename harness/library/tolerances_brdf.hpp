@@ -31,6 +31,10 @@ constexpr double kBoundRoom = 1 + 1e-5;
 // D_GGX_Perceptual: d = (1 - NoH)(1 + NoH) + NoH^2 alpha^2 has no cancellation (3u); pi d d 7.5u; the
 // quotient with GLSL's division 14u.
 constexpr double kDGGXPerceptualUlp = 16;
+// specularAARoughness: alpha'^2 in [0, 1] with a few u of relative error, its fourth root a
+// quarter of that plus its two square roots' (GLSL's sqrt: a few u each): about 1e-7 absolute on a
+// result <= 1 (see the GLSL doc block); 1e-6 leaves room for a looser sqrt.
+constexpr double kSpecularAARoughnessAbs = 1e-6;
 // G_SchlickGGX: 1 - k, the product and the non-negative sum 1.5u, GLSL's division 5u.
 constexpr double kGSchlickGGXUlp = 8;
 // k_SchlickGGXDirect: (r + 1) and its square, 1.5u; the scaling by 0.125 is exact.

@@ -11,6 +11,9 @@ namespace criminowl::harness::tol {
 constexpr double kNoiseSlope = 3.615;
 // The largest |n| the 12 gradients allow, 1.03635 (at f = (0.4815, 0.5, 0.6447)), times 0.964.
 constexpr double kNoiseBound = 0.99905;
+// The largest second partial of gradientnoise, per cell^2 (tests/noise/gradientnoised_test.cpp
+// measures it within a factor of 4): |dn/dx_j(p + h) - dn/dx_j(p)| <= kNoiseCurvature * |h|_1.
+constexpr double kNoiseCurvature = 40;
 
 // Each float fade is off by at most 1.15e-6 (exhaustive over [0, 1)) and moves the result by at most
 // |b - a| <= 4 times that: 1.4e-5 for three; d, g.d, the lerps and the scale: 34 u = 2e-6 more.
@@ -32,6 +35,15 @@ constexpr double kGradientnoisedAbs = 4e-5;
 // tests/noise/fbmd_test.cpp bounds it) times the frequency: 3 * 40 * 8 * 256 u * 128 = 0.23 at the
 // finest octave, and the weighted mean of the octaves is at most the finest's. The value is fbm's.
 constexpr double kFbmdAbs = 0.25;
+// noiseFadedVariance where a stage flushes denormals to 0 (GLSL 4.60 section 4.7.1 allows it): each
+// of at most 16 squares below FLT_MIN may be lost, times E|grad n|^2 = 1.3834: 16 * 1.3834 * FLT_MIN.
+constexpr double kFlushedSquaresAbs = 16 * 1.3834 * 1.1754943508222875e-38;
+// turbulenced on fbmd's checked domain: the value is turbulence's (kTurbulenceAbs); the gradient is
+// fbmd's sum with each octave's term times sign(n_i) = +-1 (or 0), so fbmd's bound holds term by
+// term wherever the float sign is the double's. Where it may not be (|n_i| within the float error
+// of 0) the jump 2 w_i f_i |grad n_i| / norm is added sample by sample: the widening of
+// harness/library/widening_noise.hpp.
+constexpr double kTurbulencedGradientAbs = kFbmdAbs;
 // fbm at lacunarity 2 (exact scaling), |p| <= 8: one rounding per octave coordinate, weighted by
 // 2^-i: 588 u = 3.5e-5 of a cell, times kNoiseSlope, plus kGradientnoiseAbs: 1.48e-4; times the
 // ramp's slope 1.5 / fuzz <= 15 (fuzz >= 0.1), plus safesmoothstep's 1.5e-6.

@@ -170,6 +170,7 @@ std::string texture_source_name(TextureSource source) { return source == Texture
 std::string wood_gradient_name(WoodGradient gradient) {
   return gradient == WoodGradient::Analytic ? "analytic" : "taps";
 }
+std::string shading_aa_name(ShadingAa aa) { return aa == ShadingAa::Analytic ? "analytic" : "none"; }
 
 float frame_at_time(double seconds, size_t targets) {
   if (targets <= 1 || !std::isfinite(seconds)) return 0.0f;
@@ -209,6 +210,9 @@ struct OwlRenderer::State {
 
   GlBuffer wood_buffer;
   bool cull = true;
+  glm::vec2 jitter{0.0f};        // the camera's sub-pixel offset, pixels (supersampling)
+  bool unfiltered = false;       // the G-buffer's point samples, whatever options.aa says
+  float footprint_scale = 1.0f;  // 1 / N while N x N supersampling
   RenderOptions options;
   RenderTimes times;
 
@@ -450,6 +454,8 @@ struct OwlRenderer::State {
     glProgramUniform1f(p, u("uLiveStep"), live_step());
     glProgramUniform1i(p, u("uLiveTaps"), 7);
     glProgramUniform1i(p, u("uLiveGradient"), options.wood_gradient == WoodGradient::Analytic ? 1 : 0);
+    glProgramUniform1i(p, u("uAa"), options.aa == ShadingAa::Analytic && !unfiltered ? 1 : 0);
+    glProgramUniform1f(p, u("uFootprintScale"), footprint_scale);
     if (bake) set_bake_uniforms(p);
     glProgramUniform1f(p, u("uPrefilterMips"), float(ibl.prefiltered.size()));
     glProgramUniform1f(p, u("uRoughness"), sh.roughness);
@@ -562,7 +568,13 @@ FrameCamera OwlRenderer::camera(const RenderParams& params, int width, int heigh
 void OwlRenderer::draw(const RenderParams& params, float frame, int width, int height, bool display) {
   State& s = *state_;
   if (!s.have_ibl) throw std::logic_error("owl renderer: draw() before prepare()");
-  const FrameCamera cam = camera(params, width, height);
+  FrameCamera cam = camera(params, width, height);
+  if (s.jitter != glm::vec2(0.0f)) {
+    // A sub-pixel shift of the image: clip x moves by 2 dx / width (times w, hence the matrix).
+    const glm::mat4 shift = glm::translate(
+        glm::mat4(1.0f), glm::vec3(2.0f * s.jitter.x / float(width), 2.0f * s.jitter.y / float(height), 0));
+    cam.projection = shift * cam.projection;
+  }
   const float rotation = glm::radians(std::isfinite(params.shade.env_rotation) ? params.shade.env_rotation : 0.0f);
 
   glViewport(0, 0, width, height);
@@ -600,22 +612,53 @@ Image OwlRenderer::render(const RenderParams& params, float frame, int width, in
     throw std::invalid_argument("owl renderer: " + std::to_string(width) + " x " + std::to_string(height) + " x " +
                                 std::to_string(samples) + " samples is more than the render limit of " +
                                 std::to_string(limits::kRenderSamples) + " (fewer pixels or less --msaa)");
+  State& s = *state_;
+  const int n = std::clamp(s.options.ssaa, 1, kMaxSsaa);
   GLint previous = 0;
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
   Target target(width, height, 1, samples);
-  draw(params, frame, width, height, false);
-  const auto start = Clock::now();
+  std::optional<Target> resolved;
+  if (samples > 1) resolved.emplace(width, height, 1, 1);
   std::vector<float> pixels;
-  if (samples > 1) {
-    Target resolved(width, height, 1, 1);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved.framebuffer);
-    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, resolved.framebuffer);
-    pixels = read_rgba(GL_COLOR_ATTACHMENT0, width, height);
-  } else {
-    pixels = read_rgba(GL_COLOR_ATTACHMENT0, width, height);
+  double draw_seconds = 0, readback_seconds = 0;
+  // N x N samples on an ordered grid, each at the centre of its 1/N x 1/N cell of the pixel.
+  s.footprint_scale = 1.0f / float(n);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      s.jitter =
+          n > 1 ? glm::vec2((float(i) + 0.5f) / float(n) - 0.5f, (float(j) + 0.5f) / float(n) - 0.5f) : glm::vec2(0.0f);
+      glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+      try {
+        draw(params, frame, width, height, false);
+      } catch (...) {
+        s.jitter = glm::vec2(0.0f);
+        s.footprint_scale = 1.0f;
+        throw;
+      }
+      draw_seconds += s.times.draw;
+      const auto start = Clock::now();
+      if (resolved) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved->framebuffer);
+        glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_FRAMEBUFFER, resolved->framebuffer);
+      }
+      std::vector<float> sample = read_rgba(GL_COLOR_ATTACHMENT0, width, height);
+      if (pixels.empty())
+        pixels = std::move(sample);
+      else
+        for (size_t k = 0; k < pixels.size(); ++k) pixels[k] += sample[k];
+      readback_seconds += seconds_since(start);
+    }
   }
+  s.jitter = glm::vec2(0.0f);
+  s.footprint_scale = 1.0f;
+  if (n > 1) {
+    const float inv = 1.0f / float(n * n);
+    for (float& v : pixels) v *= inv;
+  }
+  s.times.draw = draw_seconds;
+  const auto start = Clock::now();
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
   check_gl("owl renderer: reading the render back");
   Image image;
@@ -626,7 +669,7 @@ Image OwlRenderer::render(const RenderParams& params, float frame, int width, in
   const size_t row = size_t(width) * 4;
   for (int y = 0; y < height; ++y)
     std::memcpy(&image.texels[size_t(height - 1 - y) * row], &pixels[size_t(y) * row], row * sizeof(float));
-  state_->times.readback = seconds_since(start);
+  s.times.readback = readback_seconds + seconds_since(start);
   return image;
 }
 
@@ -635,7 +678,14 @@ GBuffer OwlRenderer::render_gbuffer(const RenderParams& params, float frame, int
   GLint previous = 0;
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
   Target target(width, height, 5, 1);
-  draw(params, frame, width, height, false);
+  state_->unfiltered = true;
+  try {
+    draw(params, frame, width, height, false);
+  } catch (...) {
+    state_->unfiltered = false;
+    throw;
+  }
+  state_->unfiltered = false;
   GBuffer g;
   g.width = width;
   g.height = height;

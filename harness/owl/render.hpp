@@ -41,14 +41,26 @@ std::string texture_source_name(TextureSource source);  // "live", "baked"
 enum class WoodGradient { Analytic, Taps };
 std::string wood_gradient_name(WoodGradient gradient);  // "analytic", "taps"
 
+// How shading is antialiased within a pixel (geometric edges get the MSAA samples either way):
+// analytic filters every pattern to the pixel's footprint (owl.frag: woodd's octaves faded,
+// filteredEyeDisplacement's rings, specularAARoughness); none point-samples them.
+enum class ShadingAa { Analytic, None };
+std::string shading_aa_name(ShadingAa aa);  // "analytic", "none"
+// Supersampling: N x N shading samples per pixel (an ordered grid of sub-pixel camera offsets,
+// each drawn with the MSAA samples and their linear radiance averaged): the ground truth that
+// the filters are measured against. 1 .. kMaxSsaa.
+constexpr int kMaxSsaa = 16;
+
 // What the scene needs beyond the per-frame parameters: changing one of these redoes work.
 struct RenderOptions {
   std::string env = "builtin";  // builtin | uniform:R,G,B | FILE (harness/gpu/environment.hpp)
   IblParams ibl;
   TextureSource texture = TextureSource::Live;
   WoodGradient wood_gradient = WoodGradient::Analytic;  // live only
-  bool sparse = false;                                  // baked only: the brick atlas instead of the dense volume
-  int bake_res = 128;                                   // baked only: voxels along each axis of the rest pose's box
+  ShadingAa aa = ShadingAa::Analytic;
+  int ssaa = 1;         // N: N x N shading samples per pixel (render(); draw() takes one), 1 .. kMaxSsaa
+  bool sparse = false;  // baked only: the brick atlas instead of the dense volume
+  int bake_res = 128;   // baked only: voxels along each axis of the rest pose's box
   BakeFormat bake_format = BakeFormat::Rgba16f;
   bool ao = true;  // bake and use the per-vertex ambient occlusion
   AoSettings ao_settings;
@@ -114,10 +126,13 @@ class OwlRenderer {
   void draw(const RenderParams& params, float frame, int width, int height, bool display);
 
   // Renders offscreen (RGBA32F, `msaa` samples, resolved) and reads back linear radiance, RGBA,
-  // rows top down (image order), alpha = coverage. Throws std::invalid_argument for a size beyond
-  // GL_MAX_RENDERBUFFER_SIZE or not positive.
+  // rows top down (image order), alpha = coverage; with options().ssaa N > 1, the mean of N x N
+  // such renders at sub-pixel offsets (times().draw their sum). Throws std::invalid_argument for a
+  // size beyond GL_MAX_RENDERBUFFER_SIZE or not positive.
   Image render(const RenderParams& params, float frame, int width, int height, int msaa = 4);
-  // Renders without multisampling into the G-buffer's targets and reads them all back.
+  // Renders without multisampling into the G-buffer's targets and reads them all back; shaded
+  // unfiltered (ShadingAa::None, one sample) whatever the options, since the CPU reference shades
+  // a point.
   GBuffer render_gbuffer(const RenderParams& params, float frame, int width, int height);
 
   // On by default (the owl is closed); off draws back faces too, for the test that culling hides

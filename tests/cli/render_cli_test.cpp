@@ -24,7 +24,7 @@ TEST_CASE("render cli: a PNG with the summary line naming renderer stages and fi
   const auto run = run_cli(dir, kSmall + "--out owl.png --frame 1.5 --preset dark-walnut");
   INFO(run.out << run.err);
   REQUIRE(run.code == 0);
-  CHECK_THAT(run.out, Contains("render: owl.png (96 x 54, frame 1.50 of 3, phong, 4x msaa) | llvmpipe"));
+  CHECK_THAT(run.out, Contains("render: owl.png (96 x 54, frame 1.50 of 3, phong, 4x msaa, aa analytic) | llvmpipe"));
   CHECK_THAT(run.out, Contains("ibl "));
   CHECK_THAT(run.out, Contains("ao "));
   CHECK_THAT(run.out, Contains("bake none (live)"));
@@ -69,6 +69,19 @@ TEST_CASE("render cli: a turntable writes numbered frames", "[cli][render][gpu]"
   CHECK_THAT(run.out, Contains("ao off"));
 }
 
+TEST_CASE("render cli: --aa and --ssaa choose the shading's antialiasing and samples", "[cli][render][gpu]") {
+  if (!gl_context_or_skip()) return;
+  Scratch dir;
+  const auto plain = run_cli(dir, kSmall + "--out plain.png --no-ao --aa none --ssaa 2");
+  INFO(plain.out << plain.err);
+  REQUIRE(plain.code == 0);
+  CHECK_THAT(plain.out, Contains("aa none, 2x2 ssaa"));
+  const auto filtered = run_cli(dir, kSmall + "--out filtered.png --no-ao");
+  REQUIRE(filtered.code == 0);
+  CHECK_THAT(filtered.out, Contains("aa analytic)"));  // the default, one sample
+  CHECK(dir.files() == std::set<std::string>{"plain.png", "filtered.png"});
+}
+
 TEST_CASE("render cli: bad requests exit 2 naming the problem and write nothing", "[cli][render]") {
   Scratch dir;
   dir.write("bad.json", "{\"shade\": {\"roughnes\": 0.5}}");
@@ -80,6 +93,9 @@ TEST_CASE("render cli: bad requests exit 2 naming the problem and write nothing"
       {"--frame 1 --time 2", "excludes"},
       {"--texture painted", "--texture: unknown source \"painted\""},
       {"--wood-gradient sobel", "--wood-gradient: unknown gradient \"sobel\" (expected analytic or taps)"},
+      {"--aa fxaa", "--aa: unknown antialiasing \"fxaa\" (expected analytic or none)"},
+      {"--ssaa 0", "--ssaa: 0 is outside [1, 16] (N x N shading samples per pixel)"},
+      {"--ssaa 17", "--ssaa: 17 is outside [1, 16]"},
       {"--layout brick", "--layout: unknown layout"},
       {"--bake-format rgb8", "--bake-format"},
       {"--tess cubic", "--tess: unknown tessellation mode \"cubic\""},

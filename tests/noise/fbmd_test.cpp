@@ -128,18 +128,22 @@ TEST_CASE("turbulenced: on a zero surface the octave's gradient is 0, the mean o
   CHECK(glm::length(mean) <= 1e-4 * glm::length(g));
 }
 
-TEST_CASE("fbmd passes check, and turbulenced its derived envelope, on gl and gl-frag", "[noise][fbmd][gpu]") {
+TEST_CASE("fbmd and turbulenced pass check on gl and gl-frag", "[noise][fbmd][gpu]") {
   GpuRunner* gpu = criminowl::test::gpu_or_skip();
   if (!gpu) return;
   criminowl::test::require_check_passes(library_registry().get("fbmd"), *gpu);
-  // turbulenced's tolerance is the derived envelope, 20x the cost of a plain check: a sixteenth of
-  // the samples.
+  // turbulenced's tolerance widens the samples next to an octave's zero surface
+  // (harness/library/widening_noise.hpp): under 1% of them (0.7% measured).
   CheckOptions options;
-  options.inputs.random = criminowl::test::kScaleSamples / 16;
+  options.inputs.random = criminowl::test::kScaleSamples;
   options.inputs.seed = kSeed;
   options.backends = {Backend::Cpu32, Backend::Gl, Backend::GlFrag};
   const std::vector<CheckRow> rows = check({&library_registry().get("turbulenced")}, options, gpu);
   INFO(format_table(rows));
   REQUIRE(rows.size() == 3);
-  for (const auto& row : rows) CHECK(row.stats.pass);
+  for (const auto& row : rows) {
+    CHECK(row.stats.pass);
+    CHECK(row.stats.widening);
+    CHECK(row.stats.widened < row.stats.checked / 100);
+  }
 }

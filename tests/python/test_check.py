@@ -9,7 +9,8 @@ ROW_KEYS = {"function", "backend", "reference", "samples", "checked", "max_ulp",
             "max_ulp_nonzero", "max_tolerance_ratio",
             "max_abs_vs_cpu32", "nan", "inf", "out_of_range", "over_tolerance", "tolerance", "pass",
             "derived_max_width", "derived_median_width", "derived_max_width_ulp", "derived_median_width_ulp",
-            "tightness", "undecided", "outside_envelope", "ill_conditioned", "widest_cause", "worst_index",
+            "tightness", "undecided", "outside_envelope", "ill_conditioned", "widest_cause", "widened",
+            "widened_needed", "worst_index",
             "worst_reason", "worst_input", "worst_value", "worst_reference", "seconds"}
 # What ring.glsl is held to: safelength's 4 ULP at |p| < 8 and the subtraction's rounding are
 # below 2e-6 (test_user_source.py derives the bound).
@@ -140,3 +141,14 @@ def test_a_library_function_against_its_derived_envelope():
     # without it, the derived figures are None
     plain = criminowl.check("smoothpulse", samples=500, backends=["cpu32"])[0]
     assert plain["tightness"] is None and plain["derived_max_width"] is None and plain["widest_cause"] is None
+
+
+def test_a_tolerance_widened_at_decisions_counts_its_samples():
+    # turbulenced's gradient may jump next to an octave's zero surface: those samples are widened
+    # and counted (0.7% of the random ones; the grid's corners lie on lattice points, where the first
+    # octave's noise is 0); without the widening the figures are None
+    row = criminowl.check("turbulenced", samples=20000, backends=["cpu32"])[0]
+    assert row["tolerance"].endswith("+ decisions") and row["pass"]
+    assert 0 < row["widened"] < row["checked"] // 20 and 0 <= row["widened_needed"] <= row["widened"]
+    plain = criminowl.check("fbmd", samples=500, backends=["cpu32"])[0]
+    assert plain["widened"] is None and plain["widened_needed"] is None

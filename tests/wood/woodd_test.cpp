@@ -3,10 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <cstdio>
 #include <random>
 #include <vector>
 
 #include "criminowl/wood/wood.hpp"
+#include "criminowl/pattern/filteredsmoothstep.hpp"
 #include "criminowl/wood/woodd.hpp"
 #include "harness/core/engine.hpp"
 #include "harness/core/registry.hpp"
@@ -118,5 +121,161 @@ TEST_CASE("woodd: gl and gl-frag match the float mirror", "[wood][woodd][gpu]") 
     for (size_t k = 0; k < out.size(); ++k) worst = std::max(worst, std::fabs(out[k] - mirror[k]));
     INFO(backend_name(backend) << ": largest difference " << worst);
     CHECK(worst <= kGpuVsFloatAbs);
+  }
+}
+
+TEST_CASE("woodd: the height and every layer with its gradient pass check on gl and gl-frag", "[wood][woodd][gpu]") {
+  // The registered wooddDefault and woodBasedDefault ... woodChipsdDefault, with their widening at
+  // the brush's and the height's decisions (harness/library/widening_wood.hpp): under 4% of the
+  // samples are widened (1.8% measured). A quarter of kScaleSamples: the wood is the library's
+  // costliest function on llvmpipe.
+  GpuRunner* gpu = criminowl::test::gpu_or_skip();
+  if (!gpu) return;
+  CheckOptions options;
+  options.inputs.random = criminowl::test::kScaleSamples / 4;
+  options.inputs.seed = kSeed;
+  options.backends = {Backend::Cpu32, Backend::Gl, Backend::GlFrag};
+  for (const char* name : {"wooddDefault", "woodBasedDefault", "woodBrushdDefault", "woodScratchesdDefault",
+                           "woodVeinsdDefault", "woodChipsdDefault"}) {
+    const std::vector<CheckRow> rows = check({&library_registry().get(name)}, options, gpu);
+    INFO(format_table(rows));
+    REQUIRE(rows.size() == 3);
+    for (const auto& row : rows) {
+      CHECK(row.stats.pass);
+      CHECK(row.stats.widened < row.stats.checked / 25);
+    }
+  }
+}
+
+TEST_CASE("woodd: woodRampFiltered is the box-filtered ramp, its derivative and its mean squared slope",
+          "[wood][woodd]") {
+  // value: filteredsmoothstep; slope: d/dx of the box mean at a fixed width, (s(x + w/2) - s(x -
+  // w/2)) / w, against central differences of filteredsmoothstep; slopeSquareMean: the box mean of
+  // woodRampSlope^2, against a midpoint sum of 20000 panels (error O(1/n^2) on the smooth ramp, and
+  // at most 2 panels' worth at its ends: 2 * 2.25 / 20000 relative to the ramp's peak 1.5/width).
+  std::mt19937_64 rng(kSeed + 3);
+  for (int i = 0; i < 2000; ++i) {
+    const double e0 = uniform(rng, -1, 1), e1 = e0 + std::pow(10.0, uniform(rng, -2, 0.5));
+    const double x = uniform(rng, e0 - 1, e1 + 1), w = std::pow(10.0, uniform(rng, -2.5, 0.5)) * (e1 - e0);
+    double slope, square;
+    const double value = woodRampFiltered(e0, e1, x, w, slope, square);
+    INFO("edges " << e0 << " " << e1 << " x " << x << " width " << w);
+    REQUIRE(value == filteredsmoothstep(e0, e1, x, w));
+    const double h = 1e-6 * (e1 - e0);
+    const double numeric = (filteredsmoothstep(e0, e1, x + h, w) - filteredsmoothstep(e0, e1, x - h, w)) / (2 * h);
+    REQUIRE(std::fabs(slope - numeric) <= 1e-6 * 1.5 / (e1 - e0));
+    const int n = 20000;
+    double sum = 0;
+    for (int k = 0; k < n; ++k) {
+      const double r = woodRampSlope(e0, e1, x - 0.5 * w + (k + 0.5) * w / n);
+      sum += r * r;
+    }
+    const double peak = 1.5 / (e1 - e0);
+    REQUIRE(std::fabs(square - sum / n) <= 1e-3 * peak * peak);
+  }
+}
+
+TEST_CASE("woodd: under a footprint, the base layer's gradient is its filtered height's", "[wood][woodd]") {
+  // At a fixed footprint the fades are constants, and so would be the ramps' box widths if they
+  // were the pixel's alone; they are footprint |grad n|, which moves with p, and woodd leaves that
+  // width's own derivative out (it is the pixel's filter, not the surface). On the base layer
+  // alone, whose ramp is 2 wide against spreads of a few 1e-2, that term stays within
+  // kWidthTermRel of the gradient, and the rest is the filtered height's: the unfiltered test's
+  // bound plus that share, footprints from 3e-5 to 3e-2.
+  WoodParams w = woodDefaults();
+  w.brushEnabled = w.scratchEnabled = w.veinEnabled = w.chipEnabled = 0.0f;
+  std::mt19937_64 rng(kSeed + 4);
+  int tested = 0;
+  for (int i = 0; i < kTrials / 8; ++i) {
+    const glm::dvec3 p(uniform(rng, -kBox, kBox), uniform(rng, -kBox, kBox), uniform(rng, -kBox, kBox));
+    const double fp = std::pow(10.0, uniform(rng, -4.5, -1.5));
+    const auto height = [&](glm::dvec3 q) {
+      glm::dvec3 albedo;
+      double variance;
+      return woodd(q, w, fp, albedo, variance).x;
+    };
+    glm::dvec3 a;
+    for (int k = 0; k < 3; ++k) {
+      glm::dvec3 d(0.0);
+      d[k] = kStep;
+      a[k] = (height(p + d) - height(p - d)) / (2 * kStep);
+    }
+    glm::dvec3 albedo;
+    double variance;
+    const glm::dvec4 got = woodd(p, w, fp, albedo, variance);
+    INFO("footprint " << fp << " analytic " << got.y << " " << got.z << " " << got.w << " central " << a.x << " " << a.y
+                      << " " << a.z);
+    constexpr double kWidthTermRel = 0.02;
+    REQUIRE(glm::length(glm::dvec3(got.y, got.z, got.w) - a) <= 2 * kCentralAbs + kWidthTermRel * glm::length(a));
+    REQUIRE(variance >= 0);
+    ++tested;
+  }
+  CHECK(tested == kTrials / 8);
+}
+
+TEST_CASE("woodd: a footprint smooths the gradient and reports what it removed", "[wood][woodd]") {
+  // Over many points, the mean square of the height's gradient falls as the footprint grows (the
+  // fine octaves go and the ramps widen), the variance (the gradient's spread left inside the
+  // footprint) is 0 at footprint 0 and positive beyond; and it is of the size of what the filter
+  // took out: the mean square of grad h(0) - grad h(fp) is within a factor of 3 of the mean
+  // variance (measured 0.5 to 2.8: the spread is a model, the layers taken as independent and the
+  // ramps' slopes averaged over their box). The variance is not monotone: past the finest cells
+  // the filtered ramps no longer reach the slices' edges, and their spread falls again.
+  const WoodParams w = woodDefaults();
+  std::mt19937_64 rng(kSeed + 5);
+  std::vector<glm::dvec3> points;
+  for (int i = 0; i < 4000; ++i)
+    points.push_back({uniform(rng, -kBox, kBox), uniform(rng, -kBox, kBox), uniform(rng, -kBox, kBox)});
+  double previous_square = std::numeric_limits<double>::infinity();
+  for (double fp : {0.0, 4e-3, 1.6e-2, 6.4e-2, 0.25}) {
+    double square = 0, variance_sum = 0, removed = 0;
+    for (const glm::dvec3& p : points) {
+      glm::dvec3 albedo;
+      double variance;
+      const glm::dvec4 f = woodd(p, w, fp, albedo, variance);
+      const glm::dvec4 u = woodd(p, w);
+      square += f.y * f.y + f.z * f.z + f.w * f.w;
+      variance_sum += variance;
+      const glm::dvec3 d(u.y - f.y, u.z - f.z, u.w - f.w);
+      removed += glm::dot(d, d);
+      if (fp == 0) REQUIRE(variance == 0);
+    }
+    square /= double(points.size());
+    variance_sum /= double(points.size());
+    removed /= double(points.size());
+    INFO("footprint " << fp << ": mean |grad h|^2 " << square << ", mean variance " << variance_sum
+                      << ", mean |removed|^2 " << removed);
+    std::printf("woodd footprint %g: mean |grad h|^2 %.4g, variance %.4g, |removed|^2 %.4g\n", fp, square, variance_sum,
+                removed);
+    CHECK(square <= previous_square);
+    if (fp > 0) {
+      CHECK(variance_sum > 0);
+      CHECK(removed <= 3 * variance_sum);
+      CHECK(removed >= variance_sum / 3);
+    }
+    previous_square = square;
+  }
+}
+
+TEMPLATE_TEST_CASE("woodd: footprints at the extremes stay finite", "[wood][woodd]", float, double) {
+  using T = TestType;
+  const WoodParams w = woodDefaults();
+  std::mt19937_64 rng(kSeed + 6);
+  for (int i = 0; i < 2000; ++i) {
+    const glm::vec<3, T> p(T(uniform(rng, -kBox, kBox)), T(uniform(rng, -kBox, kBox)), T(uniform(rng, -kBox, kBox)));
+    for (T fp : {T(-0.01), T(1e-40), T(1), T(1e30), std::numeric_limits<T>::max(), std::numeric_limits<T>::infinity(),
+                 std::numeric_limits<T>::quiet_NaN()}) {
+      glm::vec<3, T> albedo;
+      T variance;
+      const glm::vec<4, T> got = woodd(p, w, fp, albedo, variance);
+      INFO("footprint " << fp);
+      REQUIRE(std::isfinite(got.x));
+      REQUIRE(std::isfinite(got.y));
+      REQUIRE(std::isfinite(got.z));
+      REQUIRE(std::isfinite(got.w));
+      REQUIRE(std::isfinite(variance));
+      REQUIRE(variance >= T(0));
+      REQUIRE(albedo == glm::clamp(albedo, T(0), T(1)));
+    }
   }
 }

@@ -18,7 +18,9 @@ description: fbm and turbulence limited to what a footprint can show: octave i, 
 use: float fbmfiltered(vec3 p, float octaves, float lacunarity, float gain, float footprint);
   float turbulencefiltered(vec3 p, float octaves, float lacunarity, float gain, float footprint);
   float noiseOctavesFiltered(vec3 p, float octaves, float lacunarity, float gain, float footprint,
-  bool folded) (their shared loop)
+  bool folded) (their shared loop); float noiseFade(float footprint, float frequency) (octave i's
+  weight v_i at frequency f_i); float noiseFadeOut(float footprint, float frequency) (1 - v_i, exact
+  where v_i is near 1)
 reference: Ebert et al. 2003, "Texturing & Modeling: A Procedural Approach", 3rd ed., ch. 2
   (clamping: band-limiting a spectral sum by omitting the frequencies above the sampling rate,
   with a smooth fade); Perlin 1985 (turbulence); fbm and turbulence for the sums
@@ -43,11 +45,21 @@ const float kNoiseFadeEnd = 1.5;
 // E|gradientnoise|, the value a faded turbulence octave is replaced by.
 const float kTurbulenceMean = 0.2123;
 
+// How much of octave i the footprint fades out, 1 - v_i: 0 at footprint 0 (or NaN), rising from 1/2
+// to 3/2 cells; and its weight v_i.
+float noiseFadeOut(float footprint, float frequency) {
+  float fp = abs(footprint);
+  return fp > 0.0 ? safesmoothstep(kNoiseFadeStart, kNoiseFadeEnd, min(fp * frequency, kFltMax)) : 0.0;
+}
+
+float noiseFade(float footprint, float frequency) {
+  return abs(footprint) > 0.0 ? 1.0 - noiseFadeOut(footprint, frequency) : 1.0;
+}
+
 float noiseOctavesFiltered(vec3 p, float octaves, float lacunarity, float gain, float footprint, bool folded) {
   float n = clamp(octaves, 0.0, float(kNoiseMaxOctaves));
   float l = clamp(lacunarity, 1.0, kNoiseMaxLacunarity);
   float g = clamp(gain, 0.0, 1.0);
-  float fp = abs(footprint);
   float mean = folded ? kTurbulenceMean : 0.0;
   float sum = 0.0;
   float weights = 0.0;
@@ -56,7 +68,7 @@ float noiseOctavesFiltered(vec3 p, float octaves, float lacunarity, float gain, 
   for (int i = 0; i < kNoiseMaxOctaves; ++i) {
     if (float(i) >= n) break;
     float w = amplitude * min(n - float(i), 1.0);
-    float v = fp > 0.0 ? 1.0 - safesmoothstep(kNoiseFadeStart, kNoiseFadeEnd, min(fp * frequency, kFltMax)) : 1.0;
+    float v = noiseFade(footprint, frequency);
     if (v > 0.0) {
       float octave = gradientnoise(p * frequency + float(i) * kNoiseOctaveOffset);
       sum += w * (v * (folded ? abs(octave) : octave) + (1.0 - v) * mean);

@@ -10,8 +10,13 @@ description: turbulence with its analytic gradient: vec4(turbulence, d/dx, d/dy,
 use: vec4 turbulenced(vec3 p, float octaves, float lacunarity, float gain)
 reference: turbulence (Perlin 1985, "An Image Synthesizer"); gradientnoised for each octave
 guards: turbulence's; sign(0) = 0 at the kink.
-tolerance: value as turbulence; gradient as fbmd (tol::kFbmdGradientRel), away from the zero
-  surfaces, where a rounding of n can flip the sign and the gradient by 2 w frequency |dn| / sum w.
+tolerance: value abs 1.3e-3 as turbulence (tol::kTurbulenceAbs); gradient abs 0.25 as fbmd
+  (tol::kTurbulencedGradientAbs = kFbmdAbs: each octave's term is fbmd's times a fixed sign), on
+  fbmd's domain. Next to a zero surface a rounding of n can flip the sign and the gradient by
+  2 w frequency |dn| / sum w: there the bound is widened, sample by sample, by that jump for each
+  octave whose double n lies within the float evaluation's error of 0 (its coordinate's roundings,
+  an ULP either way, times the noise's slope 3.615 per axis, plus gradientnoised's own 4e-5;
+  harness/library/widening_noise.hpp). `criminowl check` counts those samples (0.7% of them).
 */
 #ifndef FNC_TURBULENCED
 #define FNC_TURBULENCED
