@@ -100,7 +100,10 @@ if(CRIMINOWL_BUILD_TESTS)
   add_test(NAME "bench: criminowl-bench --quick and plot.py run"
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:criminowl-bench> -DPLOT=${CMAKE_CURRENT_SOURCE_DIR}/plot.py
       -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${PROJECT_BINARY_DIR}/bench-quick -P ${CMAKE_CURRENT_SOURCE_DIR}/quick_test.cmake)
-  set_tests_properties("bench: criminowl-bench --quick and plot.py run" PROPERTIES LABELS "bench;gpu" TIMEOUT 300)
+  # Six sections: 257 s in CI's test stage on the 2-core machine (beside the other tests) when the
+  # aa section's --quick reference took 64 samples, 286 s on a machine also building; it now takes
+  # 16. 600 leaves room for a loaded machine.
+  set_tests_properties("bench: criminowl-bench --quick and plot.py run" PROPERTIES LABELS "bench;gpu" TIMEOUT 600)
 endif()
 
 if(CRIMINOWL_SANITIZE)

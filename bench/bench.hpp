@@ -17,6 +17,7 @@ struct MorphMesh;
 namespace criminowl::harness {
 class GlContext;
 class ShaderLibrary;
+struct RenderOptions;
 using owl::MorphMesh;
 }  // namespace criminowl::harness
 
@@ -113,6 +114,8 @@ std::string mib(double bytes);
 // The procedural owl (one target, the rest pose) every bake and render of the run uses, made once:
 // the default 40000-triangle budget, 6000 for --quick.
 const harness::MorphMesh& owl_rest_mesh(bool quick);
+// The owl renders' scene options: the run's --env, and for --quick small IBL maps and AO.
+harness::RenderOptions owl_render_options(const Options& options);
 
 // ---- sections -------------------------------------------------------------------------------------
 std::vector<Table> datasheet_section(Context& context);

@@ -8,6 +8,7 @@
 
 #include "bench/bench.hpp"
 #include "harness/owl/owl_mesh.hpp"
+#include "harness/owl/render.hpp"
 
 namespace criminowl::bench {
 
@@ -153,6 +154,23 @@ const harness::MorphMesh& owl_rest_mesh(bool quick) {
     return harness::generate_owl(options);
   }();
   return mesh;
+}
+
+harness::RenderOptions owl_render_options(const Options& run) {
+  harness::RenderOptions options;
+  options.env = run.env;
+  if (run.quick) {
+    options.ibl.face_size = 32;
+    options.ibl.prefilter_mips = 4;
+    options.ibl.prefilter_samples = 64;
+    options.ibl.irradiance_size = 8;
+    options.ibl.irradiance_source_size = 8;
+    options.ibl.lut_size = 32;
+    options.ibl.lut_samples = 1024;
+    options.ao_settings.directions = 16;
+    options.ao_settings.map_size = 64;
+  }
+  return options;
 }
 
 std::string mib(double bytes) { return fixed(bytes / (1024.0 * 1024.0), 2); }

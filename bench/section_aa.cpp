@@ -65,24 +65,14 @@ std::vector<Table> aa_section(Context& context) {
   const bool quick = context.options.quick;
   const int width = quick ? 160 : 640, height = quick ? 90 : 360, msaa = 4;
   const int repeats = std::max(1, quick ? 1 : std::min(context.options.repeats, 3));
-  const int reference_n = 8;  // 64 samples: the ground truth, also for --quick (its frames are small)
+  // 64 samples, the ground truth; --quick (a smoke test of the section, in CI's bench test) takes
+  // 16 and leaves out the unfiltered x16 variant, which would be the reference itself.
+  const int reference_n = quick ? 4 : 8;
   context.gl.make_current();
   h::OwlRenderer owl(context.library);
   owl.set_mesh(owl_rest_mesh(quick));
   h::RenderParams params;
-  h::RenderOptions options;
-  options.env = context.options.env;
-  if (quick) {
-    options.ibl.face_size = 32;
-    options.ibl.prefilter_mips = 4;
-    options.ibl.prefilter_samples = 64;
-    options.ibl.irradiance_size = 8;
-    options.ibl.irradiance_source_size = 8;
-    options.ibl.lut_size = 32;
-    options.ibl.lut_samples = 1024;
-    options.ao_settings.directions = 16;
-    options.ao_settings.map_size = 64;
-  }
+  h::RenderOptions options = owl_render_options(context.options);
   const auto say = [](const std::string& line) { progress("aa", line); };
   owl.prepare(options, params, say);
 
@@ -109,11 +99,12 @@ std::vector<Table> aa_section(Context& context) {
     return s;
   };
 
-  const std::vector<Variant> variants = {{"unfiltered x1", h::ShadingAa::None, 1},
-                                         {"unfiltered x4", h::ShadingAa::None, 2},
-                                         {"unfiltered x16", h::ShadingAa::None, 4},
-                                         {"analytic x1", h::ShadingAa::Analytic, 1},
-                                         {"analytic x4", h::ShadingAa::Analytic, 2}};
+  std::vector<Variant> variants = {{"unfiltered x1", h::ShadingAa::None, 1},
+                                   {"unfiltered x4", h::ShadingAa::None, 2},
+                                   {"unfiltered x16", h::ShadingAa::None, 4},
+                                   {"analytic x1", h::ShadingAa::Analytic, 1},
+                                   {"analytic x4", h::ShadingAa::Analytic, 2}};
+  if (quick) variants.erase(variants.begin() + 2);
   struct Distance {
     std::string name;
     float distance;  // the camera's, in fits of the owl's bounding sphere
@@ -178,8 +169,12 @@ std::vector<Table> aa_section(Context& context) {
     }
     const bool closer = analytic_x1_error < unfiltered_x16_error;
     const bool cheap = analytic_x1_ratio <= 1.5;
-    goals.add({d.name, num(analytic_x1_error, 3), num(unfiltered_x16_error, 3), closer ? "yes" : "no",
-               num(analytic_x1_ratio, 3), cheap ? "yes" : "no", closer && cheap ? "met" : "not met"});
+    if (quick)  // no x16 to compare with
+      goals.add({d.name, num(analytic_x1_error, 3), "-", "-", num(analytic_x1_ratio, 3), cheap ? "yes" : "no",
+                 "- (--quick)"});
+    else
+      goals.add({d.name, num(analytic_x1_error, 3), num(unfiltered_x16_error, 3), closer ? "yes" : "no",
+                 num(analytic_x1_ratio, 3), cheap ? "yes" : "no", closer && cheap ? "met" : "not met"});
   }
   return {t, goals};
 }

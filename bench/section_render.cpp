@@ -60,19 +60,7 @@ std::vector<Table> render_section(Context& context) {
   h::OwlRenderer owl(context.library);
   owl.set_mesh(owl_rest_mesh(context.options.quick));
   h::RenderParams params;
-  h::RenderOptions options;
-  options.env = context.options.env;
-  if (quick) {
-    options.ibl.face_size = 32;
-    options.ibl.prefilter_mips = 4;
-    options.ibl.prefilter_samples = 64;
-    options.ibl.irradiance_size = 8;
-    options.ibl.irradiance_source_size = 8;
-    options.ibl.lut_size = 32;
-    options.ibl.lut_samples = 1024;
-    options.ao_settings.directions = 16;
-    options.ao_settings.map_size = 64;
-  }
+  h::RenderOptions options = owl_render_options(context.options);
   // The renderer's steps, less a bake's per-slice count ("bake: 4/32 slices").
   const auto say = [](const std::string& line) {
     if (line.rfind("bake: ", 0) == 0 && line.find(" slices") != std::string::npos) return;

@@ -87,6 +87,25 @@ FunctionSpec& footprint_noise(FunctionSpec& spec) {
       .extreme("p * frequency overflows", {kFltMaxD, -kFltMaxD, 1e38, 12, 16, 1, 1e-30});
 }
 
+// What fbmdfiltered and turbulencedfiltered share: fbmd's domain (octaves <= 8, lacunarity <= 2,
+// where kFbmdAbs holds) with a footprint from 0 to half a cell of the first octave, cubed, and the
+// footprint's extremes.
+FunctionSpec& footprint_noised(FunctionSpec& spec) {
+  return spec
+      .domain(
+          {{-kNoiseBox, kNoiseBox}, {-kNoiseBox, kNoiseBox}, {-kNoiseBox, kNoiseBox}, {0, 8}, {1, 2}, {0, 1}, {0, 1}})
+      .canonicalize([](double* v) {
+        limit_finest_octave(v);
+        v[6] = 0.5 * v[6] * v[6] * v[6];
+      })
+      .extreme("footprint 0", {0.3, 0.6, 0.9, 8, 2, 0.5, 0})
+      .extreme("footprint negative", {0.3, 0.6, 0.9, 8, 2, 0.5, -0.01})
+      .extreme("footprint denormal", {0.3, 0.6, 0.9, 8, 2, 0.5, 1e-40})
+      .extreme("footprint huge", {0.3, 0.6, 0.9, 8, 2, 0.5, kHuge})
+      .extreme("footprint FLT_MAX", {0.3, 0.6, 0.9, 8, 2, 0.5, kFltMaxD})
+      .extreme("p huge", {kHuge, -kHuge, kHuge, 8, 2, 0.5, 0.01});
+}
+
 }  // namespace
 
 void register_noise(Registry& registry) {
@@ -193,27 +212,8 @@ void register_noise(Registry& registry) {
             return criminowl::fbmdfiltered(p, octaves, lacunarity, gain, footprint);
           })
           .describe("fbmd with the octaves finer than the footprint faded (value to 0, gradient with it)")
-          // fbmd's domain (octaves <= 8, lacunarity <= 2, where kFbmdAbs holds) and footprints
-          // from 0 to half a cell of the first octave, cubed.
-          .domain({{-kNoiseBox, kNoiseBox},
-                   {-kNoiseBox, kNoiseBox},
-                   {-kNoiseBox, kNoiseBox},
-                   {0, 8},
-                   {1, 2},
-                   {0, 1},
-                   {0, 1}})
-          .canonicalize([](double* v) {
-            limit_finest_octave(v);
-            v[6] = 0.5 * v[6] * v[6] * v[6];
-          })
-          .extreme("footprint 0", {0.3, 0.6, 0.9, 8, 2, 0.5, 0})
-          .extreme("footprint negative", {0.3, 0.6, 0.9, 8, 2, 0.5, -0.01})
-          .extreme("footprint denormal", {0.3, 0.6, 0.9, 8, 2, 0.5, 1e-40})
-          .extreme("footprint huge", {0.3, 0.6, 0.9, 8, 2, 0.5, kHuge})
-          .extreme("footprint FLT_MAX", {0.3, 0.6, 0.9, 8, 2, 0.5, kFltMaxD})
-          .extreme("p huge", {kHuge, -kHuge, kHuge, 8, 2, 0.5, 0.01})
           .tolerance(Tolerance::absolute(tol::kFbmdAbs, "fbmd's: each octave's error weighted by its fade <= 1"));
-  registry.add(fbmdfiltered);
+  registry.add(footprint_noised(fbmdfiltered));
 
   FunctionSpec turbulencedfiltered =
       define<glm::vec4(glm::vec3, float, float, float, float)>(
@@ -223,22 +223,6 @@ void register_noise(Registry& registry) {
             return criminowl::turbulencedfiltered(p, octaves, lacunarity, gain, footprint);
           })
           .describe("turbulenced with the octaves finer than the footprint faded (value to E|n|, gradient with it)")
-          .domain({{-kNoiseBox, kNoiseBox},
-                   {-kNoiseBox, kNoiseBox},
-                   {-kNoiseBox, kNoiseBox},
-                   {0, 8},
-                   {1, 2},
-                   {0, 1},
-                   {0, 1}})
-          .canonicalize([](double* v) {
-            limit_finest_octave(v);
-            v[6] = 0.5 * v[6] * v[6] * v[6];
-          })
-          .extreme("footprint 0", {0.3, 0.6, 0.9, 8, 2, 0.5, 0})
-          .extreme("footprint negative", {0.3, 0.6, 0.9, 8, 2, 0.5, -0.01})
-          .extreme("footprint huge", {0.3, 0.6, 0.9, 8, 2, 0.5, kHuge})
-          .extreme("footprint FLT_MAX", {0.3, 0.6, 0.9, 8, 2, 0.5, kFltMaxD})
-          .extreme("p huge", {kHuge, -kHuge, kHuge, 8, 2, 0.5, 0.01})
           // turbulenced's: each octave's term weighted by its fade v <= 1, and its widening taken
           // at v = 1 (every octave evaluated), which bounds the faded octaves' jumps v times theirs
           // from above: sound, and a little wider than needed where octaves are faded.
@@ -246,7 +230,7 @@ void register_noise(Registry& registry) {
                                                tol::kTurbulencedGradientAbs, tol::kTurbulencedGradientAbs},
                                               "turbulenced's, each octave weighted by its fade <= 1")
                          .widened(widening::turbulenced_widening));
-  registry.add(turbulencedfiltered);
+  registry.add(footprint_noised(turbulencedfiltered));
 
   registry.add(
       define<float(float, float, float, float)>(

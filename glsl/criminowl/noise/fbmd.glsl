@@ -11,11 +11,12 @@ use: vec4 fbmd(vec3 p, float octaves, float lacunarity, float gain);
   and turbulenced share)
 reference: fbm (Ebert et al. 2003, "Texturing & Modeling", ch. 2); gradientnoised for each octave
 guards: fbm's.
-tolerance: value abs 1.3e-3 as fbm; gradient (tol::kFbmdGradientRel) relative to the gradient's
-  scale, the largest frequency times the noise's slope: octave i's coordinate is off by fbm's
-  3.47e-4 of a cell, which moves its gradient by that times the noise's second derivative (at most
-  kNoiseCurvature = 40 per cell, tests/noise/fbmd_test.cpp measures it), so 1.4e-2 of a cell's slope
-  at the finest octave's frequency; gradientnoised's 4e-5 per octave is below that.
+tolerance: abs 0.25 (tol::kFbmdAbs) on value and gradient, on the checked domain (octaves <= 8,
+  lacunarity <= 2, the finest octave within 256 cells): octave i's coordinate is off by at most
+  (i + 1) 256 u cells, which moves its gradient by that times 3 axes times the noise's second
+  derivative (at most kNoiseCurvature = 40 per cell, tests/noise/fbmd_test.cpp measures it) times
+  the frequency (<= 128): 0.23 at the finest octave, and the weighted mean is at most the finest's.
+  The value's own error is fbm's 1.3e-3, well inside.
 */
 #ifndef FNC_FBMD
 #define FNC_FBMD
